@@ -1,0 +1,142 @@
+"""Section 2.1: the tensometer readings of Table 1 and the tension ratios of Figure 3.
+
+The tension ratio of one reading is delta_tau = T_max / T_0 = F / (m g): the recorded
+tension F (in gram-force, as Table 1 prints it) over the applied mass m. The capstan
+equation (1) turns a ratio into a coefficient of friction mu = ln(delta_tau) / theta.
+"""
+
+import math
+from decimal import Decimal
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from model.capstan import capstan_mu, capstan_ratio
+from model.validation import ParameterError, require_finite
+
+REPEAT_PREFIX = "repeat_"
+REQUIRED_COLUMNS = ("applied_mass_g", "printed_mean_g")
+
+
+def contact_angle(section: dict) -> float:
+    """The contact angle theta in radians from the ``experiment`` config section."""
+    degrees = require_finite("experiment.contact_angle_deg", section["contact_angle_deg"])
+    return math.radians(degrees)
+
+
+def load_raw_table(path: str | Path) -> pd.DataFrame:
+    """Read Table 1's raw repeats; raise ParameterError for a missing column or a bad reading.
+
+    The printed means are kept as text, so that their printed precision is known.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ParameterError(f"experiment.raw_data: no such file {path}")
+    raw = pd.read_csv(path, comment="#", dtype={"printed_mean_g": str})
+    missing = [c for c in REQUIRED_COLUMNS if c not in raw.columns]
+    repeats = repeat_columns(raw)
+    if not repeats:
+        missing.append(f"{REPEAT_PREFIX}1 ...")
+    if missing:
+        raise ParameterError(f"{path}: missing column(s) {', '.join(missing)}")
+    for column in ("applied_mass_g", *repeats):
+        values = pd.to_numeric(raw[column], errors="coerce")
+        bad = ~np.isfinite(values) | (values <= 0)
+        if bad.any():
+            row = int(np.flatnonzero(bad.to_numpy())[0])
+            raise ParameterError(
+                f"{path}: {column} = {raw[column].iloc[row]!r} in row {row + 1} "
+                "is not allowed: masses and tensions must be positive numbers (0, inf) g"
+            )
+        raw[column] = values.astype(float)
+    if raw["applied_mass_g"].duplicated().any():
+        raise ParameterError(f"{path}: applied_mass_g has repeated values")
+    return raw
+
+
+def repeat_columns(raw: pd.DataFrame) -> list[str]:
+    """The columns holding repeat readings, in order."""
+    columns = [c for c in raw.columns if c.startswith(REPEAT_PREFIX)]
+    return sorted(columns, key=lambda c: int(c.removeprefix(REPEAT_PREFIX)))
+
+
+def agrees_at_printed_precision(value: float, printed: str) -> bool:
+    """True if ``value`` rounds (half up) to ``printed`` at the number of decimals printed."""
+    exponent = Decimal(printed).as_tuple().exponent
+    rounded = Decimal(repr(value)).quantize(Decimal(1).scaleb(exponent), rounding="ROUND_HALF_UP")
+    return rounded == Decimal(printed)
+
+
+def table1(config: dict) -> pd.DataFrame:
+    """Table 1 recomputed from its raw repeats: one row per applied mass.
+
+    Columns: the recomputed mean and its sample standard deviation, the printed mean and
+    whether the recomputation agrees with it at the printed precision, the tension ratio of
+    every repeat and of the mean, and the capstan coefficient of friction of the mean.
+    """
+    section = config["experiment"]
+    theta = contact_angle(section)
+    raw = load_raw_table(section["raw_data"])
+    repeats = repeat_columns(raw)
+    readings = raw[repeats].to_numpy()
+    mass = raw["applied_mass_g"].to_numpy()
+    out = pd.DataFrame({"applied_mass_g": mass, "n_repeats": len(repeats)})
+    out["mean_g"] = readings.mean(axis=1)
+    out["std_g"] = readings.std(axis=1, ddof=1)
+    out["printed_mean_g"] = raw["printed_mean_g"].astype(float)
+    out["mean_agrees_with_printed"] = [
+        agrees_at_printed_precision(m, p) for m, p in zip(out["mean_g"], raw["printed_mean_g"])
+    ]
+    for k, column in enumerate(repeats, start=1):
+        out[f"tension_ratio_repeat_{k}"] = readings[:, k - 1] / mass
+    out["tension_ratio"] = out["mean_g"] / mass
+    out["mu_capstan"] = capstan_mu(out["tension_ratio"].to_numpy(), theta)
+    out["theta_rad"] = theta
+    return out
+
+
+def figure3_data(config: dict) -> pd.DataFrame:
+    """Figure 3: the tension ratio of every repeat and of each mean, against applied mass.
+
+    Rows of kind ``repeat`` and ``mean`` hold measured ratios and the coefficient of
+    friction each implies through eq. (1); rows of kind ``capstan_fit`` hold the constant
+    ratio exp(mu_bar theta) that eq. (1) predicts for one coefficient mu_bar fitted to all
+    repeats (least squares in ln(delta_tau), i.e. the mean of ln(delta_tau) / theta).
+    """
+    section = config["experiment"]
+    theta = contact_angle(section)
+    raw = load_raw_table(section["raw_data"])
+    repeats = repeat_columns(raw)
+    mass = raw["applied_mass_g"].to_numpy()
+    ratios = raw[repeats].to_numpy() / mass[:, None]
+    mu_bar = float(np.mean(capstan_mu(ratios, theta)))
+    frames = [
+        pd.DataFrame(
+            {
+                "applied_mass_g": mass,
+                "kind": "repeat",
+                "repeat": k,
+                "tension_ratio": ratios[:, k - 1],
+            }
+        )
+        for k in range(1, len(repeats) + 1)
+    ]
+    frames.append(
+        pd.DataFrame(
+            {"applied_mass_g": mass, "kind": "mean", "repeat": 0, "tension_ratio": ratios.mean(1)}
+        )
+    )
+    frames.append(
+        pd.DataFrame(
+            {
+                "applied_mass_g": mass,
+                "kind": "capstan_fit",
+                "repeat": 0,
+                "tension_ratio": float(capstan_ratio(mu_bar, theta)),
+            }
+        )
+    )
+    out = pd.concat(frames, ignore_index=True)
+    out["mu_capstan"] = capstan_mu(out["tension_ratio"].to_numpy(), theta)
+    return out.sort_values(["applied_mass_g", "kind", "repeat"], ignore_index=True)
