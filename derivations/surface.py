@@ -22,7 +22,7 @@ from functools import cached_property
 import sympy as sp
 
 x1, x2 = sp.symbols("x1 x2", real=True)
-c, r0, l, a = sp.symbols("c r0 l a")
+c, r0, ell, a = sp.symbols("c r0 l a")
 
 
 def simp(expr):
@@ -162,7 +162,7 @@ class Surface:
 
 def paper_profile(x=x1):
     """φ(x¹) = r₀ − 16c(x¹/l − ½)⁴ (Section 2.3)."""
-    return r0 - 16 * c * (x / l - sp.Rational(1, 2)) ** 4
+    return r0 - 16 * c * (x / ell - sp.Rational(1, 2)) ** 4
 
 
 def revolution_surface(profile=None, coords=(x1, x2)) -> Surface:

@@ -29,9 +29,7 @@ def test_sphere_curvatures_outward_normal():
 
 def test_torus_gaussian_curvature():
     rho = b + a * sp.cos(s)
-    tor = Surface(
-        (rho * sp.cos(t), rho * sp.sin(t), a * sp.sin(s)), (s, t), area_element=a * rho
-    )
+    tor = Surface((rho * sp.cos(t), rho * sp.sin(t), a * sp.sin(s)), (s, t), area_element=a * rho)
     assert is_zero(tor.gaussian_curvature - sp.cos(s) / (a * rho))
     # σ₁×σ₂ points inwards (towards the tube's core circle) for this parametrisation
     assert is_zero(tor.mean_curvature - (b + 2 * a * sp.cos(s)) / (2 * a * rho))
@@ -81,9 +79,9 @@ def test_paper_surface_first_and_second_forms():
     # K = −φ''/(φ ψ₁⁴): zero for c = 0, positive (barrel) for c > 0
     assert is_zero(surf.gaussian_curvature + phi.diff(x1, 2) / (phi * psi1**4))
     K = revolution_surface().gaussian_curvature
-    c, l, r0 = sp.symbols("c l r0")
+    c, ell, r0 = sp.symbols("c l r0")
     assert K.subs(c, 0) == 0
-    assert K.subs({c: sp.Rational(1, 8), l: 1, r0: 1, x1: sp.Rational(1, 3)}) > 0
-    assert K.subs({c: -sp.Rational(1, 40), l: 1, r0: 1, x1: sp.Rational(1, 3)}) < 0
-    assert paper_profile().subs(x1, l / 2) == r0
+    assert K.subs({c: sp.Rational(1, 8), ell: 1, r0: 1, x1: sp.Rational(1, 3)}) > 0
+    assert K.subs({c: -sp.Rational(1, 40), ell: 1, r0: 1, x1: sp.Rational(1, 3)}) < 0
+    assert paper_profile().subs(x1, ell / 2) == r0
     assert x2 not in K.free_symbols
