@@ -1,0 +1,168 @@
+"""Discrete residuals and sparse Jacobians from a generated module on a `model.fd.Grid`.
+
+A discrete field U stacks the unknowns of the module (``UNKNOWNS`` order), each a flat array
+over all grid nodes: U[k * grid.size + node]. Its jet is jet_m = D_m @ u_k for every jet symbol
+(u_k, m). A residual R (key as in the module: ``interior_0``, ``<boundary>_<i>``,
+``extra_<name>``) evaluated at a node set is R(x, jet, p) at those nodes, and its Jacobian with
+respect to U is Σ_m diag(∂R/∂jet_m) D_m[nodes, :] (Newton's matrix; boundary rows included).
+
+Parameters ``p`` are a mapping name -> value. A value is a scalar, or an array over all grid
+nodes (shape ``(grid.size,)``), which is sliced at the nodes evaluated. A scalar extra unknown
+(e.g. nu_F in a bordered system) is passed as a parameter; its column ∂F/∂p is
+`System.param_column`, and the caller borders J with it and its own extra rows, e.g.
+``scipy.sparse.bmat([[J, col[:, None]], [row[None, :], None]])``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sps
+
+from derivations.jet import parse_jet_name
+from model.fd import Grid
+
+
+class DiscreteOperator:
+    """A generated module (``model.generated.<name>``) on a grid with parameter values."""
+
+    def __init__(self, module, grid: Grid, params: dict):
+        if len(module.COORDS) != grid.ndim:
+            raise ValueError(
+                f"{module.NAME} has coordinates {module.COORDS} but the grid is {grid.ndim}-D"
+            )
+        missing = sorted(set(module.PARAMS) - set(params))
+        if missing:
+            raise ValueError(f"{module.NAME}: missing parameter values {missing}")
+        self.module = module
+        self.grid = grid
+        self.params = dict(params)
+        self.n_unknowns = len(module.UNKNOWNS)
+        self.size = self.n_unknowns * grid.size
+        self._jet_of = {}
+        for name in module.JET:
+            base, index = parse_jet_name(name)
+            self._jet_of[name] = (module.UNKNOWNS.index(base), index)
+
+    def split(self, U) -> list[np.ndarray]:
+        """The unknowns of a stacked field U, each over all nodes."""
+        U = np.asarray(U, dtype=float)
+        if U.shape != (self.size,):
+            raise ValueError(
+                f"field has shape {U.shape}; expected ({self.size},) = "
+                f"{self.n_unknowns} unknowns x {self.grid.size} nodes"
+            )
+        return [U[k * self.grid.size : (k + 1) * self.grid.size] for k in range(self.n_unknowns)]
+
+    def jets(self, U, names=None) -> dict[str, np.ndarray]:
+        """jet_m = D_m @ u_k over all nodes, for the jet symbols ``names`` (default: all)."""
+        u = self.split(U)
+        out = {}
+        for name in names if names is not None else self.module.JET:
+            k, index = self._jet_of[name]
+            out[name] = self.grid.derivative(index) @ u[k]
+        return out
+
+    def _call(self, key, kind, U, nodes, params):
+        nodes = np.asarray(nodes)
+        if key not in self.module.DEPENDS:
+            raise KeyError(f"{self.module.NAME} has no residual {key!r}; it has "
+                           f"{sorted(self.module.DEPENDS)}")
+        jet = {n: v[nodes] for n, v in self.jets(U, self.module.DEPENDS[key]).items()}
+        p = self._params(params, nodes)
+        x = [c[nodes] for c in self.grid.coords]
+        return getattr(self.module, f"{key}_{kind}")(*x, jet, p)
+
+    def _params(self, params, nodes):
+        p = dict(self.params)
+        p.update(params or {})
+        for name, v in p.items():
+            if np.ndim(v) == 1 and np.shape(v) == (self.grid.size,):
+                p[name] = np.asarray(v)[nodes]
+            elif np.ndim(v) != 0:
+                raise ValueError(
+                    f"parameter {name} has shape {np.shape(v)}; expected a scalar or an "
+                    f"array over the {self.grid.size} grid nodes"
+                )
+        return p
+
+    def residual(self, key: str, U, nodes, params=None) -> np.ndarray:
+        """Residual ``key`` at ``nodes`` (flat node indices); ``params`` override values."""
+        return self._call(key, "residual", U, nodes, params)
+
+    def jacobian(self, key: str, U, nodes, params=None) -> sps.csr_matrix:
+        """∂(residual key at nodes)/∂U = Σ_m diag(∂R/∂jet_m) D_m[nodes, :], per unknown block."""
+        nodes = np.asarray(nodes)
+        coeffs = self._call(key, "jacobian", U, nodes, params)
+        blocks = [None] * self.n_unknowns
+        for name, c in coeffs.items():
+            k, index = self._jet_of[name]
+            term = sps.diags(c) @ self.grid.derivative(index)[nodes, :]
+            blocks[k] = term if blocks[k] is None else blocks[k] + term
+        empty = sps.csr_matrix((len(nodes), self.grid.size))
+        return sps.hstack([empty if b is None else b for b in blocks], format="csr")
+
+
+class System:
+    """A square system F(U) = 0 stacked from blocks (nodes, residual key[, component]).
+
+    The rows of a block are the residual at its nodes, placed at the positions of unknown
+    ``component`` at those nodes (row = component * grid.size + node), so that F and J are
+    ordered like U. ``component`` defaults to i for a key ``..._i`` (the i-th equation of a
+    tuple is the equation for the i-th unknown). Every (component, node) must be covered by
+    exactly one block.
+    """
+
+    def __init__(self, op: DiscreteOperator, blocks):
+        self.op = op
+        self.blocks = []
+        owner = np.full(op.size, -1)
+        for b, block in enumerate(blocks):
+            nodes, key, *rest = block
+            component = rest[0] if rest else int(key.rsplit("_", 1)[1])
+            if key.startswith("extra_"):
+                raise ValueError(f"block {b}: {key} is an extra scalar, not a residual")
+            rows = component * op.grid.size + np.asarray(nodes)
+            taken = owner[rows] >= 0
+            if taken.any():
+                raise ValueError(
+                    f"block {b} ({key}) covers {int(taken.sum())} rows already covered by "
+                    f"block(s) {sorted(set(owner[rows][taken].tolist()))}"
+                )
+            owner[rows] = b
+            self.blocks.append((np.asarray(nodes), key, rows))
+        uncovered = np.flatnonzero(owner < 0)
+        if uncovered.size:
+            k, node = np.divmod(uncovered[:5], op.grid.size)
+            examples = [
+                (op.module.UNKNOWNS[int(kk)], tuple(int(i) for i in op.grid.multi_index(n)))
+                for kk, n in zip(k, node, strict=True)
+            ]
+            raise ValueError(
+                f"{uncovered.size} of {op.size} (unknown, node) pairs are not covered by any "
+                f"block, e.g. {examples}"
+            )
+
+    def F(self, U, params=None) -> np.ndarray:
+        """The stacked residual vector."""
+        out = np.empty(self.op.size)
+        for nodes, key, rows in self.blocks:
+            out[rows] = self.op.residual(key, U, nodes, params)
+        return out
+
+    def J(self, U, params=None) -> sps.csr_matrix:
+        """The sparse Jacobian ∂F/∂U (CSR)."""
+        parts = [self.op.jacobian(key, U, nodes, params) for nodes, key, _ in self.blocks]
+        rows = np.concatenate([r for _, _, r in self.blocks])
+        stacked = sps.vstack(parts, format="csr")
+        perm = sps.csr_matrix(
+            (np.ones(len(rows)), (rows, np.arange(len(rows)))), shape=(len(rows), len(rows))
+        )
+        return sps.csr_matrix(perm @ stacked)
+
+    def param_column(self, U, name: str, step: float = 1e-6) -> np.ndarray:
+        """∂F/∂p for a scalar parameter, by the central difference (F(p+s) − F(p−s))/2s with
+        s = step·max(1, |p|) (exact up to rounding when F is linear in p, as the friction terms
+        are in nu_F)."""
+        p = float(self.op.params[name])
+        s = step * max(1.0, abs(p))
+        return (self.F(U, {name: p + s}) - self.F(U, {name: p - s})) / (2 * s)
