@@ -3,7 +3,8 @@
     python -m derivations.generate [--check] [--force] [names...]
 
 Without ``--check``: write the module of each named target (default: all), skipping a target
-whose file already carries the same input hash and code-generator hash (the cache). With
+whose file already carries the same input hash and code-generator hash (the cache: the file
+is only touched). With
 ``--check``: regenerate in memory and exit 1 naming every file that differs (stale).
 
 Besides the paper's equation sets, the targets include verification operators with known
@@ -181,6 +182,7 @@ def main(argv=None) -> int:
             eqs = TARGETS[name][1]()
             cached = header_hashes(path) == (codegen.input_sha256(eqs), codegen.codegen_sha256())
             if cached and not args.force:
+                path.touch()  # up to date: mark it so (make/Snakemake compare mtimes)
                 status = "cached"
             else:
                 path.write_text(module_text(name, eqs))

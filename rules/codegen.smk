@@ -1,0 +1,28 @@
+# Code generation (issue 3): model/generated/<name>.py from the SymPy derivations.
+# The generated modules are committed; this rule regenerates them when a derivation changes.
+# A target whose file already carries the same input and code-generator hashes is only
+# touched (the cache), so an edit to one derivation rewrites only the modules it changes.
+# Figure rules list the generated modules they import as inputs; nothing is added to
+# PAPER_OUTPUTS here.
+
+from derivations.generate import TARGETS as CODEGEN_TARGETS
+
+GENERATED_MODULES = [f"model/generated/{name}.py" for name in sorted(CODEGEN_TARGETS)]
+
+
+rule codegen:
+    input:
+        package_code("derivations"),
+    output:
+        "model/generated/{name}.py",
+    wildcard_constraints:
+        name="|".join(sorted(CODEGEN_TARGETS)),
+    log:
+        "logs/codegen/{name}.log",
+    conda:
+        "../envs/paper.yaml"
+    threads: 1
+    resources:
+        mem_mb=2000,
+    shell:
+        "python -m derivations.generate {wildcards.name} 2> {log}"

@@ -1,0 +1,183 @@
+"""model/fd.py: second-order finite-difference matrices on tensor grids.
+
+Properties: every D_m (|m| ≤ 2) is exact on polynomials of degree ≤ 2, boundary rows included
+(and not on degree 3, so the test can fail); the observed order on smooth functions is 2 on the
+interior and on each kind of boundary node; on a periodic direction the central stencils act
+on Fourier modes by their exact symbols sin(kh)/h and −(2 − 2 cos kh)/h².
+"""
+
+import itertools
+
+import numpy as np
+import pytest
+
+from derivations.jet import multi_indices
+from model.fd import Grid, diff_matrix_1d
+
+GRIDS = [
+    Grid((0.0,), (1.5,), (7,)),
+    Grid((0.0, -1.0), (1.0, 2.0), (6, 9)),
+    Grid((0.5, 0.0, -1.0), (1.0, 1.0, 0.0), (5, 4, 6)),
+    Grid((0.0, 0.0), (1.0, 2 * np.pi), (6, 8), (False, True)),
+]
+
+
+def _monomial_derivative(powers, index, coords):
+    """∂^index of Π x_i^{p_i} at the nodes."""
+    coeff = 1.0
+    p = list(powers)
+    for i in index:
+        coeff *= p[i]
+        p[i] -= 1
+    if coeff == 0:
+        return np.zeros_like(coords[0])
+    return coeff * np.prod([c ** q for c, q in zip(coords, p, strict=True)], axis=0)
+
+
+def _grid_id(g):
+    return f"{g.ndim}d-{'periodic' if any(g.periodic) else 'box'}"
+
+
+@pytest.mark.parametrize("grid", GRIDS, ids=_grid_id)
+def test_exact_on_quadratics_all_rows(grid):
+    """D_m f = ∂^m f to rounding at every node for every monomial of degree ≤ 2 (periodic
+    directions excluded: a polynomial is not periodic)."""
+    dirs = [i for i in range(grid.ndim) if not grid.periodic[i]]
+    x = grid.coords
+    for m in multi_indices(grid.ndim):
+        if any(grid.periodic[i] for i in m):
+            continue
+        for degree in range(3):
+            for combo in itertools.combinations_with_replacement(dirs, degree):
+                powers = [combo.count(i) for i in range(grid.ndim)]
+                f = np.prod([c**q for c, q in zip(x, powers, strict=True)], axis=0)
+                err = np.abs(grid.derivative(m) @ f - _monomial_derivative(powers, m, x)).max()
+                assert err < 1e-10, f"D_{m} on x^{powers}: max error {err:.2e}"
+
+
+def test_first_derivative_not_exact_on_cubics():
+    """Second order, not more: D_1 x³ ≠ 3x² (the test above can fail)."""
+    g = Grid((0.0,), (1.0,), (9,))
+    (x,) = g.coords
+    err = np.abs(g.derivative((0,)) @ x**3 - 3 * x**2)
+    assert err.max() > 1e-3 and err[0] > 1e-3 and err[4] > 1e-3
+
+
+def _smooth(coords):
+    """A smooth non-polynomial test function, with its exact derivatives (dict by index)."""
+    ndim = len(coords)
+    a = np.array([0.7, -0.4, 0.5][:ndim])
+    b = np.array([1.3, 0.9, -1.1][:ndim])
+    phase = sum(bi * c for bi, c in zip(b, coords, strict=True))
+    growth = np.exp(sum(ai * c for ai, c in zip(a, coords, strict=True)))
+    # f = exp(a·x) sin(b·x); ∂_i f and ∂_ij f in closed form via complex exponent z = a + i b
+    z = a + 1j * b
+    F = np.exp(sum(zi * c for zi, c in zip(z, coords, strict=True)))
+    out = {}
+    for m in multi_indices(ndim):
+        out[m] = np.imag(np.prod([z[i] for i in m]) * F) if m else np.imag(F)
+    assert np.allclose(out[()], growth * np.sin(phase))
+    return out
+
+
+@pytest.mark.parametrize("ndim", [1, 2, 3])
+def test_observed_order_two_by_node_kind(ndim):
+    """max |D_m f − ∂^m f| over interior, face, edge and corner nodes falls like h²: the
+    observed order log2(e_h / e_{h/2}) is within 0.2 of 2 for every m and every node kind."""
+    sizes = {1: [21, 41, 81], 2: [17, 33, 65], 3: [9, 17, 33]}[ndim]
+    errors = {}
+    for n in sizes:
+        g = Grid((0.1,) * ndim, (1.1, 0.9, 1.0)[:ndim], (n,) * ndim)
+        exact = _smooth(g.coords)
+        kind = g.boundary_count()
+        for m in multi_indices(ndim):
+            if not m:
+                continue
+            e = np.abs(g.derivative(m) @ exact[()] - exact[m])
+            for k in range(ndim + 1):
+                errors.setdefault((m, k), []).append(e[kind == k].max())
+    orders = {key: np.log2(np.array(v[:-1]) / np.array(v[1:])) for key, v in errors.items()}
+    print({key: o.round(3).tolist() for key, o in orders.items()})
+    bad = {key: o.round(3).tolist() for key, o in orders.items() if abs(o[-1] - 2) > 0.2}
+    assert not bad, f"observed orders (m, node kind) -> per refinement: {bad}"
+
+
+def test_periodic_fourier_symbols():
+    """On a periodic direction D_1 sin(kx) = (sin kh / h) cos(kx) and
+    D_2 sin(kx) = −((2 − 2 cos kh)/h²) sin(kx) exactly, for every resolvable k; the spectral
+    (modified wavenumber) error of D_1 relative to k is (kh)²/6 to leading order."""
+    n, length = 32, 2 * np.pi
+    g = Grid((0.0,), (length,), (n,), (True,))
+    (x,) = g.coords
+    (h,) = g.h
+    assert h == pytest.approx(length / n) and x[-1] < length - h / 2
+    for k in range(1, n // 2):
+        d1 = g.derivative((0,)) @ np.sin(k * x)
+        d2 = g.derivative((0, 0)) @ np.sin(k * x)
+        assert np.abs(d1 - np.sin(k * h) / h * np.cos(k * x)).max() < 1e-12 * n
+        assert np.abs(d2 + (2 - 2 * np.cos(k * h)) / h**2 * np.sin(k * x)).max() < 1e-10 * n**2
+    rel = 1 - np.sin(h) / h
+    assert rel == pytest.approx(h**2 / 6, rel=1e-2)
+
+
+def test_periodic_order_two():
+    """Observed order 2 of D_1 and D_2 on exp(sin x) along a periodic direction."""
+    errs = {1: [], 2: []}
+    for n in (16, 32, 64):
+        g = Grid((0.0,), (2 * np.pi,), (n,), (True,))
+        (x,) = g.coords
+        f = np.exp(np.sin(x))
+        errs[1].append(np.abs(g.derivative((0,)) @ f - np.cos(x) * f).max())
+        f2 = (np.cos(x) ** 2 - np.sin(x)) * f
+        errs[2].append(np.abs(g.derivative((0, 0)) @ f - f2).max())
+    orders = {k: np.log2(np.array(v[:-1]) / np.array(v[1:])) for k, v in errs.items()}
+    assert all(abs(o[-1] - 2) < 0.2 for o in orders.values()), f"orders {orders}"
+
+
+def test_mixed_is_product_and_csr():
+    g = Grid((0.0, 0.0, 0.0), (1.0, 2.0, 3.0), (4, 5, 6), (False, True, False))
+    d = g.derivative((0, 2))
+    assert d.format == "csr"
+    diff = g.derivative((0,)) @ g.derivative((2,)) - d
+    assert abs(diff).max() < 1e-12
+    assert abs(g.derivative((2, 0)) - d).max() == 0
+
+
+def test_where_faces_edges_corners_and_subrectangle():
+    g = Grid((0.0, 0.0, 1.0), (2.0, 1.0, 2.0), (5, 6, 7))
+    x1, x2, x3 = g.coords
+    face = g.where(x3="max")
+    assert len(face) == 5 * 6 and np.all(x3[face] == 2.0)
+    edge = g.where(x1="min", x3="max")
+    assert len(edge) == 6
+    corner = g.where(x1="min", x2="max", x3="max")
+    assert len(corner) == 1 and (x1[corner], x2[corner], x3[corner]) == (0.0, 1.0, 2.0)
+    patch = g.where(x3="max", x1=(0.5, 1.5), x2=lambda t: t < 0.5)
+    assert len(patch) == 3 * 3
+    assert np.all((x1[patch] >= 0.5) & (x1[patch] <= 1.5) & (x2[patch] < 0.5))
+    counts = np.bincount(g.boundary_count())
+    assert counts.tolist() == [3 * 4 * 5, 2 * (3 * 4 + 3 * 5 + 4 * 5), 4 * (3 + 4 + 5), 8]
+    assert len(g.interior()) == 3 * 4 * 5
+    assert g.mask(face).sum() == len(face)
+
+
+def test_validation_errors():
+    with pytest.raises(ValueError, match="at least 4"):
+        Grid((0.0, 0.0), (1.0, 1.0), (3, 8))
+    with pytest.raises(ValueError, match="at least 3"):
+        Grid((0.0,), (1.0,), (2,), (True,))
+    with pytest.raises(ValueError, match="must exceed"):
+        Grid((1.0,), (1.0,), (5,))
+    with pytest.raises(ValueError, match="entries"):
+        Grid((0.0, 0.0), (1.0,), (5, 5))
+    with pytest.raises(ValueError, match="dimension"):
+        Grid((0.0,) * 4, (1.0,) * 4, (5,) * 4)
+    g = Grid((0.0, 0.0), (1.0, 1.0), (5, 5), (False, True))
+    with pytest.raises(ValueError, match="order ≤ 2"):
+        g.derivative((0, 0, 1))
+    with pytest.raises(ValueError, match="periodic"):
+        g.where(x2="min")
+    with pytest.raises(ValueError, match="unknown coordinate"):
+        g.where(x3="min")
+    with pytest.raises(ValueError, match="order 3"):
+        diff_matrix_1d(5, 0.1, 3)
