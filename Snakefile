@@ -1,10 +1,13 @@
 # Reproduction workflow for Jayawardana, Ovenden & Cottenden (2017).
 #
-#   snakemake --cores 2                 # everything (rule all)
-#   snakemake --cores 2 results/figure3.png
+#   snakemake --cores 2                       # everything (rule all)
+#   snakemake --cores 2 results/figure3.png   # one figure and what it needs
 #
 # Science parameters live in config/config.yaml; machine settings in profiles/.
-# Each rules/*.smk file adds its outputs to PAPER_OUTPUTS, which rule `all` requests.
+# Each rules/*.smk file appends its final outputs to PAPER_OUTPUTS, which rule `all`
+# requests. A rule's params are exactly the config sections it reads (section_json), and
+# the project modules it imports are listed as input, because Snakemake does not track
+# imports: so a rule reruns when, and only when, its code, inputs or parameters change.
 
 import json
 
@@ -12,22 +15,11 @@ configfile: "config/config.yaml"
 
 
 PAPER_OUTPUTS = []
-
-# Package code is listed as rule input, because Snakemake does not track imports.
-MODEL_CODE = sorted(glob_wildcards("model/{path}.py").path)
-MODEL_CODE = [f"model/{p}.py" for p in MODEL_CODE]
-FIGURES_CODE = [f"figures/{p}.py" for p in sorted(glob_wildcards("figures/{path}.py").path)]
-DERIVATIONS_CODE = [
-    f"derivations/{p}.py" for p in sorted(glob_wildcards("derivations/{path}.py").path)
-]
+NOTEBOOK_INPUTS = {}  # notebook name -> data and results files it reads
+NOTEBOOK_SECTIONS = {}  # notebook name -> config sections it reads
 
 
-def section_json(*keys):
-    """The named config sections as one JSON string: a rule's params, so that a change
-    to exactly these parameters (and no others) reruns the rule."""
-    return json.dumps({k: config[k] for k in keys}, sort_keys=True)
-
-
+include: "rules/common.smk"
 include: "rules/experiment.smk"
 include: "rules/notebooks.smk"
 

@@ -1,4 +1,6 @@
-"""Command line: ``python -m model run NAME --out results/NAME.csv [--config FILE | --config-json JSON]``.
+"""Command line: compute one product of model.products and write it as CSV.
+
+    python -m model run NAME --out results/NAME.csv [--config FILE | --config-json JSON]
 
 ``python -m model list`` names every product. Bad parameters exit with status 2 and a
 message naming the parameter; nothing is written then.

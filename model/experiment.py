@@ -85,10 +85,9 @@ def table1(config: dict) -> pd.DataFrame:
     out["mean_g"] = readings.mean(axis=1)
     out["std_g"] = readings.std(axis=1, ddof=1)
     out["printed_mean_g"] = raw["printed_mean_g"].astype(float)
-    out["mean_agrees_with_printed"] = [
-        agrees_at_printed_precision(m, p) for m, p in zip(out["mean_g"], raw["printed_mean_g"])
-    ]
-    for k, column in enumerate(repeats, start=1):
+    pairs = zip(out["mean_g"], raw["printed_mean_g"], strict=True)
+    out["mean_agrees_with_printed"] = [agrees_at_printed_precision(m, p) for m, p in pairs]
+    for k in range(1, len(repeats) + 1):
         out[f"tension_ratio_repeat_{k}"] = readings[:, k - 1] / mass
     out["tension_ratio"] = out["mean_g"] / mass
     out["mu_capstan"] = capstan_mu(out["tension_ratio"].to_numpy(), theta)

@@ -18,11 +18,15 @@ def require_finite(name: str, value: float) -> float:
     return x
 
 
-def require_in_open_interval(name: str, value: float, lo: float, hi: float, unit: str = "") -> float:
+def require_in_open_interval(
+    name: str, value: float, lo: float, hi: float, unit: str = ""
+) -> float:
     """Return ``value`` if lo < value < hi, else raise ParameterError stating (lo, hi)."""
     x = require_finite(name, value)
     if not lo < x < hi:
-        raise ParameterError(f"{name} = {value}{unit} is outside the allowed range ({lo}, {hi}){unit}")
+        raise ParameterError(
+            f"{name} = {value}{unit} is outside the allowed range ({lo}, {hi}){unit}"
+        )
     return x
 
 

@@ -1,0 +1,40 @@
+# The documentation: every jupytext notebook paper/NN_*.py, executed and rendered to HTML.
+# NOTEBOOK_INPUTS[name] lists the code, data and results a notebook reads (default: all of
+# the project's code), NOTEBOOK_SECTIONS[name] the config sections it reads (its params): so
+# a notebook reruns when, and only when, those change.
+
+NOTEBOOK_SECTIONS["01_capstan_experiment"] = ("experiment",)
+NOTEBOOK_INPUTS["01_capstan_experiment"] = [
+    config["experiment"]["raw_data"],
+    *EXPERIMENT_CODE,
+    *rules.figure3.input.code,
+]
+
+NOTEBOOKS = sorted(glob_wildcards("paper/{name,[0-9][0-9]_[A-Za-z0-9_]+}.py").name)
+
+
+rule notebook:
+    input:
+        notebook="paper/{name}.py",
+        runner="scripts/run_notebook.py",
+        reads=lambda w: NOTEBOOK_INPUTS.get(
+            w.name, package_code("model") + package_code("figures") + package_code("derivations")
+        ),
+    params:
+        cfg=lambda w: section_json(*NOTEBOOK_SECTIONS.get(w.name, ())),
+    output:
+        "results/notebooks/{name}.html",
+    log:
+        "logs/notebooks/{name}.log",
+    wildcard_constraints:
+        name="[0-9][0-9]_[A-Za-z0-9_]+",
+    conda:
+        "../envs/paper.yaml"
+    threads: 1
+    resources:
+        mem_mb=4000,
+    shell:
+        "python scripts/run_notebook.py {input.notebook} --html {output} 2> {log}"
+
+
+PAPER_OUTPUTS += expand("results/notebooks/{name}.html", name=NOTEBOOKS)

@@ -1,0 +1,79 @@
+"""Section 2.1: Table 1 recomputed from its raw repeats, and the checks on bad input."""
+
+import math
+import subprocess
+import sys
+
+import pytest
+
+from model.capstan import capstan_mu, capstan_ratio
+from model.experiment import agrees_at_printed_precision, figure3_data, table1
+from model.validation import ParameterError
+
+RAW = "data/table1_raw.csv"
+HEADER = "applied_mass_g,repeat_1,repeat_2,repeat_3,repeat_4,repeat_5,printed_mean_g\n"
+
+
+def config(raw=RAW, angle=63.5):
+    return {"experiment": {"raw_data": str(raw), "contact_angle_deg": angle}}
+
+
+def test_means_ratios_and_mu_from_the_raw_repeats():
+    t = table1(config()).set_index("applied_mass_g")
+    assert t.loc[30.0, "mean_g"] == pytest.approx(257 / 5, rel=1e-15)
+    assert t.loc[70.0, "tension_ratio"] == pytest.approx(623 / 5 / 70, rel=1e-15)
+    theta = 127 * math.pi / 360
+    assert t.loc[50.0, "mu_capstan"] == pytest.approx(math.log(441 / 5 / 50) / theta, rel=1e-14)
+
+
+def test_printed_means_checked_at_printed_precision():
+    t = table1(config()).set_index("applied_mass_g")
+    # 16, 15, 15, 15, 16 average to 15.4, printed 15.6 (paper/errata.md); 124.6 prints as 125.
+    assert list(t["mean_agrees_with_printed"]) == [False, True, True, True]
+    assert agrees_at_printed_precision(124.6, "125")
+    assert not agrees_at_printed_precision(124.4, "125")
+    assert agrees_at_printed_precision(88.25, "88.3")
+
+
+def test_capstan_equation_round_trip():
+    theta = 127 * math.pi / 360
+    assert capstan_ratio(capstan_mu(1.7, theta), theta) == pytest.approx(1.7, rel=1e-15)
+
+
+def test_capstan_fit_is_the_mean_log_ratio():
+    f = figure3_data(config())
+    repeats = f[f["kind"] == "repeat"]
+    fit = f[f["kind"] == "capstan_fit"]
+    assert len(repeats) == 20 and len(fit) == 4
+    assert fit["mu_capstan"].iloc[0] == pytest.approx(repeats["mu_capstan"].mean(), rel=1e-14)
+
+
+@pytest.mark.parametrize("angle", [0.0, -10.0, 360.0, 400.0])
+def test_contact_angle_outside_range_is_refused(angle):
+    with pytest.raises(ParameterError, match=r"contact angle theta .* outside the allowed range"):
+        table1(config(angle=angle))
+
+
+def test_negative_mass_is_refused(tmp_path):
+    bad = tmp_path / "raw.csv"
+    bad.write_text(HEADER + "-10,16,15,15,15,16,15.6\n")
+    with pytest.raises(ParameterError, match=r"applied_mass_g = .*-10.* must be positive"):
+        table1(config(raw=bad))
+
+
+def test_missing_column_is_refused(tmp_path):
+    bad = tmp_path / "raw.csv"
+    bad.write_text("applied_mass_g,repeat_1,repeat_2\n10,16,15\n")
+    with pytest.raises(ParameterError, match="missing column.*printed_mean_g"):
+        table1(config(raw=bad))
+
+
+def test_cli_writes_nothing_on_bad_input(tmp_path):
+    out = tmp_path / "table1.csv"
+    cmd = [sys.executable, "-m", "model", "run", "table1", "--out", str(out),
+           "--config-json", '{"experiment": {"raw_data": "data/table1_raw.csv", '
+           '"contact_angle_deg": 400}}']
+    result = subprocess.run(cmd, capture_output=True, text=True)
+    assert result.returncode == 2
+    assert "contact angle theta" in result.stderr
+    assert not out.exists() and list(tmp_path.iterdir()) == []
