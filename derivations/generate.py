@@ -16,6 +16,7 @@ Laplacian in cylindrical coordinates (x, θ, r) with θ periodic.
 from __future__ import annotations
 
 import argparse
+import importlib
 import re
 import sys
 import time
@@ -137,17 +138,38 @@ def verify_laplace_cylinder() -> EquationSet:
     )
 
 
+def _paper(module: str, function: str, *args, **kwargs):
+    """(source text, callable) for ``derivations.<module>.<function>(*args, **kwargs)``,
+    imported only when called."""
+    call = ", ".join([repr(a) for a in args] + [f"{k}={v!r}" for k, v in kwargs.items()])
+    source = f"derivations.{module}.{function}({call})"
+
+    def build():
+        return getattr(importlib.import_module(f"derivations.{module}"), function)(*args, **kwargs)
+
+    return source, build
+
+
 # name -> (source for the header, zero-argument callable returning the EquationSet)
 TARGETS = {
     f.__name__: (f"derivations.generate.{f.__name__}()", f)
     for f in (verify_friction, verify_laplace_cylinder, verify_laplace_sphere, verify_navier_polar)
 }
+for _variant in ("derived", "printed"):
+    TARGETS[f"membrane_{_variant}"] = _paper("membrane", "membrane_equations", _variant)
+    TARGETS[f"membrane_{_variant}_regularised"] = _paper(
+        "membrane", "membrane_equations", _variant, regularised=True
+    )
+TARGETS = dict(sorted(TARGETS.items()))
 
 
 def module_text(name: str, eqs: EquationSet | None = None) -> str:
     """The full text of ``model/generated/<name>.py`` as the derivations give it now."""
     source, build = TARGETS[name]
-    return codegen.generate_module(eqs if eqs is not None else build(), source)
+    eqs = eqs if eqs is not None else build()
+    if eqs.name != name:
+        raise ValueError(f"target {name!r} builds the equation set {eqs.name!r}")
+    return codegen.generate_module(eqs, source)
 
 
 def header_hashes(path: Path) -> tuple[str | None, str | None]:
