@@ -44,7 +44,7 @@ def compare_tables(computed: pd.DataFrame, reference: pd.DataFrame, tol: dict) -
             if (excess > 0).any() or np.isnan(new_v).any():
                 i = int(np.nanargmax(excess))
                 problems.append(
-                    f"{column}: row {i} is {new_v[i]!r}, reference {ref_v[i]!r} "
+                    f"{column}: row {i} is {new_v[i]:.17g}, reference {ref_v[i]:.17g} "
                     f"(rtol {t['rtol']}, atol {t['atol']})"
                 )
         elif not (ref.astype(str).to_numpy() == new.astype(str).to_numpy()).all():
