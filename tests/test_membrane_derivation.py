@@ -197,6 +197,19 @@ def test_killing_fields(m):
     assert cyl.is_killing(tuple(e.subs(phi, r0).doit() for e in w_printed))
 
 
+def test_rotation_is_the_only_killing_field_for_c_nonzero(m):
+    """A Killing field preserves K; ∂₁K ≢ 0 for c ≠ 0 forces w¹ = 0, and ε(0, W) = 0 forces
+    ∂₁W = ∂₂W = 0."""
+    dK = M._concrete(m.surface.gaussian_curvature.diff(x1))
+    point = {x1: sp.Rational(1, 5), ell: 1, r0: 1}
+    for cv in (sp.Rational(1, 8), sp.Rational(-1, 10)):
+        assert dK.subs(point).subs(c, cv) != 0
+    assert dK.subs(c, 0) == 0
+    W = sp.Function("W")(x1, x2)
+    strain = m.strain((0, W)).applyfunc(simp)
+    assert strain == sp.Matrix([[0, phi**2 * d1(W) / 2], [phi**2 * d1(W) / 2, phi**2 * d2(W)]])
+
+
 def test_integral_relation_against_eq10(m):
     """Eq. (5) with w = ∂₂ gives edge (τmax − τ0)ψ₁ψ₂ (as printed), body ϱgJ²ψ₂²·ψ₁ψ₂ (printed:
     ϱ(gJ^αψ_α + ψ₁⁻¹Γ²₂₁V²)ψ₁ψ₂) and friction f³u^βw_β/|u|·ψ₁ψ₂ (printed: √2 f³ψ₁ψ₂)."""
