@@ -160,6 +160,10 @@ for _variant in ("derived", "printed"):
     TARGETS[f"membrane_{_variant}_regularised"] = _paper(
         "membrane", "membrane_equations", _variant, regularised=True
     )
+TARGETS["foundation"] = _paper("foundation", "foundation_equations")
+for _case in ("bonded", "limiting"):
+    for _variant in ("derived", "printed"):
+        TARGETS[f"shell_{_case}_{_variant}"] = _paper("shell", "shell_equations", _case, _variant)
 TARGETS = dict(sorted(TARGETS.items()))
 
 

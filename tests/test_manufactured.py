@@ -36,7 +36,8 @@ class Case:
 
     fields(x1, ..., xn) -> one SymPy expression per unknown; faces: boundary name -> tuple of
     `Grid.where` conditions (dicts) of the faces where that boundary's rows hold; intervals:
-    number of grid intervals per direction on the coarsest grid (doubled twice).
+    number of grid intervals per direction on the coarsest grid (doubled twice);
+    interior_faces: where the interior (and extra) rows are evaluated (default: all nodes).
     """
 
     target: str
@@ -49,6 +50,7 @@ class Case:
     periodic: tuple = ()
     label: str = ""
     extras: tuple = field(default=())
+    interior_faces: tuple = ({},)
 
     @property
     def id(self):
@@ -165,6 +167,55 @@ for _variant in ("derived", "printed"):
         )
 
 
+FOUNDATION_PARAMS = dict(
+    lam_bar=1.2, mu_bar=0.8, Lambda=1.5, mu=1.1, h=0.3, a=1.0, nu_F=0.4, tau0=0.2, tau_max=0.5
+)
+
+
+def _foundation_fields(x, t, r):
+    return (
+        0.5 + sp.sin(x + 0.3) * sp.cos(t + 0.8) * r,
+        0.3 + 0.4 * sp.exp(0.5 * x) * sp.sin(2 * t + 0.7) * r**2,
+        -0.6 + 0.2 * sp.cos(x * r + 0.1) + 0.1 * sp.sin(t + 0.5),
+    )
+
+
+CASES.append(
+    Case(
+        "foundation",
+        (-1.0, -np.pi, 0.6),
+        (1.0, np.pi, FOUNDATION_PARAMS["a"]),
+        (12, 12, 12),
+        _foundation_fields,
+        FOUNDATION_PARAMS,
+        {
+            "outer_free": ({"x3": "max"},),
+            "dirichlet": ({"x3": "min"}, {"x1": "min"}, {"x1": "max"}),
+        },
+        periodic=(False, True, False),
+        extras=("shear_squared", "stress_squared"),
+    )
+)
+for _case in ("bonded", "limiting"):
+    for _variant in ("derived", "printed"):
+        CASES.append(
+            Case(
+                f"shell_{_case}_{_variant}",
+                (-1.0, -np.pi / 2, 0.6),
+                (1.0, 0.0, FOUNDATION_PARAMS["a"]),
+                (12, 12, 12),
+                _foundation_fields,
+                FOUNDATION_PARAMS,
+                {
+                    "T0": ({"x2": "min", "x3": "max"},),
+                    "Tmax": ({"x2": "max", "x3": "max"},),
+                    "free": ({"x1": "min", "x3": "max"}, {"x1": "max", "x3": "max"}),
+                },
+                extras=("friction_indicator",),
+                interior_faces=({"x3": "max"},),
+            )
+        )
+
 CASES_BY_ID = {c.id: c for c in CASES}
 
 
@@ -216,13 +267,10 @@ def measure_orders(case, refinements=3):
         names = KIND[max(grid.ndim, 2)]
         groups = []
         for key in exact:
-            if key.startswith(("interior_", "extra_")):
-                groups += [(key, "all", np.arange(grid.size))]
-            else:
-                b = key.rsplit("_", 1)[0]
-                for cond in case.faces[b]:
-                    where = ",".join(f"{k}={v}" for k, v in cond.items())
-                    groups += [(key, where, grid.where(**cond))]
+            interior = key.startswith(("interior_", "extra_"))
+            for cond in case.interior_faces if interior else case.faces[key.rsplit("_", 1)[0]]:
+                where = ",".join(f"{k}={v}" for k, v in cond.items()) or "all"
+                groups += [(key, where, grid.where(**cond))]
         for key, where, nodes in groups:
             discrete = op.residual(key, U, nodes)
             truth = np.broadcast_to(exact[key](*(c[nodes] for c in x)), nodes.shape)
