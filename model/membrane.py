@@ -1,0 +1,467 @@
+"""Section 2.3: a membrane dragged over the rigid surface of revolution
+σ = (x¹, φ sin x², φ cos x²), φ = r0 − 16c(x¹/l − ½)⁴, and its coefficient of friction ν_F.
+
+Unknowns: the residual displacement (u¹, u²) on an n1 × n2 node grid over (0, l) × (−π/2, 0)
+(or over (0, l/2) with the symmetry rows u¹ = 0, ∂₁u² = 0 on x¹ = l/2), ν_F, and a slack λ.
+Rows (all from the generated module of `derivations.membrane`, see `equations_module`):
+
+- interior nodes: the two tangential equations (2) with f³ from (3) and the friction law (8),
+  regularised by (6)–(7) with ε; the x²-equation carries + λ (a uniform slack);
+- x² = −π/2, 0 (corners included): zero shear and the traction τ^2_2 = τ0, τ_max;
+  x¹ = 0, l: zero shear and τ^1_1 = 0 (Section 2.3's boundary conditions);
+- the gauge: the rigid rotation u² → u² + const is fixed by `gauge`: the maximum (default;
+  the paper enforces u²|∂ω_T0 ≤ 0, and this is the tightest rotation that satisfies it),
+  mean, centre or corner value of u² on ∂ω_T0 equals `gauge_offset`;
+- the global balance (moment about the axis, compatibility (5) with the rotation field) that
+  fixes ν_F; λ absorbs the O(h²) mismatch between the discrete equations and the quadrature
+  of the balance (λ → 0 under refinement when the balance is the one the equations imply).
+  ``balance="none"`` drops the row and λ: ν_F is then fixed by the discrete compatibility.
+
+Newton's method on the bordered sparse Jacobian [[J, ∂F/∂ν_F, w], [∂B/∂U, ∂B/∂ν_F, 0],
+[G, 0, 0]] (SciPy's sparse LU); it raises `NewtonError` with the residual history when it
+stalls or diverges.
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import math
+import sys
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+import scipy.sparse as sps
+import scipy.sparse.linalg as spla
+
+from model.fd import Grid
+from model.operator import DiscreteOperator
+from model.validation import (
+    ParameterError,
+    require_finite,
+    require_in_open_interval,
+    require_positive,
+)
+
+ROOT = Path(__file__).resolve().parent.parent
+MIN_N1, MIN_N2 = 5, 5  # fewer nodes cannot carry the second-order stencils plus boundary rows
+GAUGES = ("t0_max", "t0_mean", "t0_centre", "t0_corner")
+FRICTIONS = ("law8", "kinetic")
+VARIANTS = ("derived", "printed")
+BALANCES = ("equations", "none")
+
+
+class NewtonError(RuntimeError):
+    """Newton's method stalled or diverged; ``history`` holds the residual norms."""
+
+    def __init__(self, message, history):
+        trace = ", ".join(f"{r:.3e}" for r in history)
+        super().__init__(f"{message}; residual history [{trace}]")
+        self.history = list(history)
+
+
+@dataclass(frozen=True)
+class Scene:
+    """Physical parameters of one run (Section 2.3; the paper's defaults)."""
+
+    tau_max: float = 1.5
+    tau0: float = 1.0
+    c: float = 0.0
+    l: float = 1.0  # noqa: E741 (the paper's name)
+    r0: float = 1.0
+    g: float = 9.81
+    E: float = 1.0e3
+    nu: float = 0.25
+    V: float = 0.01
+    rho: float = 0.01
+
+    def check(self) -> Scene:
+        """Raise ParameterError for values outside the model's range, before any solve."""
+        require_positive("tau0", self.tau0)
+        require_finite("tau_max", self.tau_max)
+        if not self.tau_max > self.tau0:
+            raise ParameterError(f"tau_max = {self.tau_max} must exceed tau0 = {self.tau0}")
+        require_positive("l", self.l)
+        require_positive("r0", self.r0)
+        require_finite("c", self.c)
+        if not self.c < self.r0:
+            raise ParameterError(f"c = {self.c} must be below r0 = {self.r0} (phi > 0)")
+        require_positive("E", self.E)
+        require_in_open_interval("nu (Poisson's ratio)", self.nu, -1.0, 0.5)
+        if require_finite("rho", self.rho) < 0:
+            raise ParameterError(f"rho = {self.rho} must be non-negative")
+        require_finite("g", self.g)
+        require_finite("V", self.V)
+        return self
+
+    @property
+    def lame(self) -> tuple[float, float]:
+        """(Λ, μ): Λ = 2λμ/(λ + 2μ) = νE/(1 − ν²), μ = E/(2(1 + ν)) (Section 2.3)."""
+        return self.nu * self.E / (1 - self.nu**2), self.E / (2 * (1 + self.nu))
+
+
+@dataclass(frozen=True)
+class Numerics:
+    """Discretisation and solver choices (config `membrane.numerics`)."""
+
+    n1: int = 17  # nodes across x¹ ∈ (0, l) (full width; the half grid has (n1 + 1)/2)
+    n2: int = 25  # nodes along x² ∈ (−π/2, 0)
+    variant: str = "derived"
+    friction: str = "law8"
+    gauge: str = "t0_max"
+    gauge_offset: float = 0.0
+    eps: float = 1e-9
+    balance: str = "equations"
+    symmetric: bool = True
+    newton_tol: float = 1e-11  # on |Δν_F| and on max|ΔU| / max|U|
+    max_iter: int = 30
+
+    def check(self) -> Numerics:
+        for name, value, allowed in (
+            ("variant", self.variant, VARIANTS),
+            ("friction", self.friction, FRICTIONS),
+            ("gauge", self.gauge, GAUGES),
+            ("balance", self.balance, BALANCES),
+        ):
+            if value not in allowed:
+                raise ParameterError(f"{name} = {value!r} not one of {allowed}")
+        if int(self.n1) < MIN_N1 or int(self.n2) < MIN_N2:
+            raise ParameterError(
+                f"grid {self.n1} x {self.n2} too coarse for second-order stencils with boundary "
+                f"rows (need at least {MIN_N1} x {MIN_N2})"
+            )
+        if self.symmetric and int(self.n1) % 2 == 0:
+            raise ParameterError(f"n1 = {self.n1} must be odd to put a node on x1 = l/2")
+        require_positive("eps", self.eps)
+        require_positive("newton_tol", self.newton_tol)
+        return self
+
+
+@dataclass
+class Solution:
+    """A converged solve: ν_F, the fields on the grid, and how they were obtained."""
+
+    nu_F: float
+    grid: Grid
+    U: np.ndarray
+    slack: float
+    history: list = field(default_factory=list)
+    nu_history: list = field(default_factory=list)
+    scene: Scene | None = None
+    numerics: Numerics | None = None
+    op: DiscreteOperator | None = None
+
+    @property
+    def u1(self):
+        return self.U[: self.grid.size].reshape(self.grid.shape)
+
+    @property
+    def u2(self):
+        return self.U[self.grid.size :].reshape(self.grid.shape)
+
+
+def _load_kinetic(variant):
+    """ADAPTER until a generated `model.generated.membrane_<variant>_kinetic` exists: generate
+    the module of `derivations.membrane_kinetic` into .cache/generated/ (gitignored; rebuilt
+    when the equation set's hash changes) and import it."""
+    from derivations import codegen
+    from derivations.membrane_kinetic import kinetic_equations
+
+    eqs = kinetic_equations(variant)
+    path = ROOT / ".cache" / "generated" / f"{eqs.name}.py"
+    sha = codegen.input_sha256(eqs)
+    if not path.exists() or sha not in path.read_text():
+        path.parent.mkdir(parents=True, exist_ok=True)
+        text = codegen.generate_module(
+            eqs, f"derivations.membrane_kinetic.kinetic_equations({variant!r})"
+        )
+        tmp = path.with_suffix(".tmp")
+        tmp.write_text(text)
+        tmp.replace(path)
+    spec = importlib.util.spec_from_file_location(f"_membrane_cache.{eqs.name}", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+_MODULES = {}
+
+
+def equations_module(variant: str, friction: str = "law8"):
+    """The generated module: ``membrane_<variant>_regularised`` (law (8) with (6)–(7)) or the
+    kinetic reading ``membrane_<variant>_kinetic``."""
+    key = (variant, friction)
+    if key not in _MODULES:
+        if friction == "law8":
+            name = f"model.generated.membrane_{variant}_regularised"
+            _MODULES[key] = importlib.import_module(name)
+        else:
+            try:
+                name = f"model.generated.membrane_{variant}_kinetic"
+                _MODULES[key] = importlib.import_module(name)
+            except ModuleNotFoundError:
+                _MODULES[key] = _load_kinetic(variant)
+    return _MODULES[key]
+
+
+def trapezoid_weights(grid: Grid) -> np.ndarray:
+    """Node weights of the 2-D composite trapezoidal rule on the grid (flat, C order)."""
+    ws = []
+    for n, h in zip(grid.shape, grid.h, strict=True):
+        w = np.full(n, h)
+        w[[0, -1]] = h / 2
+        ws.append(w)
+    return np.outer(*ws).ravel()
+
+
+class MembraneProblem:
+    """The discrete bordered system for one scene on one grid (see module docstring)."""
+
+    def __init__(self, scene: Scene, numerics: Numerics):
+        self.scene = scene.check()
+        self.num = numerics.check()
+        self.module = equations_module(self.num.variant, self.num.friction)
+        n1 = (self.num.n1 + 1) // 2 if self.num.symmetric else self.num.n1
+        upper1 = scene.l / 2 if self.num.symmetric else scene.l
+        self.grid = Grid((0.0, -math.pi / 2), (upper1, 0.0), (n1, self.num.n2))
+        Lam, mu = scene.lame
+        params = {
+            "Lambda": Lam, "mu": mu, "rho": scene.rho, "g": scene.g, "V": scene.V,
+            "nu_F": 0.0, "eps": self.num.eps,
+            "c": scene.c, "r0": scene.r0, "l": scene.l, "tau0": scene.tau0,
+            "tau_max": scene.tau_max,
+        }
+        self.op = DiscreteOperator(self.module, self.grid, {k: params[k] for k in
+                                                            self.module.PARAMS})
+        g = self.grid
+        inner2 = dict(x2="interior")
+        # rows: (nodes, residual key); the boundary tuples are (normal - tau, shear)
+        self.blocks = [(g.interior(), "interior_0"), (g.interior(), "interior_1")]
+        for edge, side in (("T0", "min"), ("Tmax", "max")):
+            nodes = g.where(x2=side)
+            if self.num.symmetric:  # the shear row is implied by symmetry on x1 = l/2
+                self.blocks.append((nodes[g.coords[0][nodes] < upper1 - 1e-12], f"{edge}_1"))
+            else:
+                self.blocks.append((nodes, f"{edge}_1"))
+            self.blocks.append((nodes, f"{edge}_0"))
+        ends = ("min",) if self.num.symmetric else ("min", "max")
+        for end in ends:
+            nodes = g.where(x1=end, **inner2)
+            self.blocks += [(nodes, "free_0"), (nodes, "free_1")]
+        if self.num.symmetric:
+            self.sym_u1 = g.where(x1="max")  # u1 = 0 on x1 = l/2, corners included
+            self.sym_d1u2 = g.where(x1="max", **inner2)  # d1 u2 = 0
+        self.weights = trapezoid_weights(g)
+        self.n_rows_pde = sum(len(n) for n, _ in self.blocks)
+        if self.num.symmetric:
+            self.n_rows_pde += len(self.sym_u1) + len(self.sym_d1u2)
+        if self.n_rows_pde != self.op.size:
+            raise AssertionError(f"{self.n_rows_pde} rows for {self.op.size} unknowns")
+        self.use_balance = self.num.balance == "equations"
+        self.gauge_row = self._gauge_row()
+        slack = [np.zeros(len(n)) for n, _ in self.blocks]
+        slack[1][:] = 1.0  # interior_1 rows
+        self.slack_column = np.concatenate(slack + ([np.zeros(len(self.sym_u1) +
+                                                              len(self.sym_d1u2))]
+                                                    if self.num.symmetric else []))
+
+    # -- the gauge ----------------------------------------------------------------------
+    def _gauge_row(self, node=None) -> sps.csr_matrix:
+        """The row of the gauge functional of u² (``node``: the T0 node of t0_max)."""
+        g = self.grid
+        edge = g.where(x2="min")
+        row = np.zeros(self.op.size)
+        if self.num.gauge == "t0_mean":
+            w = self.weights[edge]
+            row[g.size + edge] = w / w.sum()
+        elif self.num.gauge == "t0_centre":
+            centre = g.where(x2="min", x1="max" if self.num.symmetric else
+                             (self.scene.l / 2, self.scene.l / 2))
+            if len(centre) != 1:
+                raise ParameterError("gauge t0_centre needs a node on x1 = l/2 (odd n1)")
+            row[g.size + centre[0]] = 1.0
+        elif self.num.gauge == "t0_max" and node is not None:
+            row[g.size + node] = 1.0
+        else:  # t0_corner, and the first guess of t0_max
+            row[g.size + g.where(x2="min", x1="min")[0]] = 1.0
+        return sps.csr_matrix(row[None, :])
+
+    # -- residual and Jacobian ----------------------------------------------------------
+    def _pde(self, U, nu_F, jacobian: bool):
+        p = {"nu_F": nu_F}
+        F = [self.op.residual(k, U, n, p) for n, k in self.blocks]
+        J = [self.op.jacobian(k, U, n, p) for n, k in self.blocks] if jacobian else None
+        if self.num.symmetric:
+            g = self.grid
+            D1 = g.derivative((0,))
+            F.append(U[self.sym_u1])
+            F.append(D1[self.sym_d1u2, :] @ U[g.size :])
+            if jacobian:
+                eye = sps.identity(g.size, format="csr")
+                zero = sps.csr_matrix((len(self.sym_u1), g.size))
+                J.append(sps.hstack([eye[self.sym_u1, :], zero]))
+                zero = sps.csr_matrix((len(self.sym_d1u2), g.size))
+                J.append(sps.hstack([zero, D1[self.sym_d1u2, :]]))
+        F = np.concatenate(F)
+        return (F, sps.vstack(J, format="csr")) if jacobian else F
+
+    def pde_nu_column(self, U, nu_F, step=1e-6):
+        """∂F/∂ν_F (central difference; exact up to rounding, F is affine in ν_F)."""
+        s = step * max(1.0, abs(nu_F))
+        return (self._pde(U, nu_F + s, False) - self._pde(U, nu_F - s, False)) / (2 * s)
+
+    def balance(self, U, nu_F) -> float:
+        """B = ∫ nu_F_edge dx¹ + ∬ nu_F_body − ν_F ∬ nu_F_friction (trapezoidal rule) of
+        `derivations.membrane.integral_relation` (derived: compatibility (5) with the
+        rotation w = ∂₂; printed: relation (10)); over the half width on the half grid."""
+        g = self.grid
+        body = self._extra("extra_nu_F_body", U)
+        friction = self._extra("extra_nu_F_friction", U)
+        edge = self._extra("extra_nu_F_edge", U)
+        edge_nodes = g.where(x2="max")
+        w1 = self.weights[edge_nodes] / (g.h[1] / 2)  # 1-D trapezoid weights along x1
+        return float(w1 @ edge[edge_nodes] + self.weights @ (body - nu_F * friction))
+
+    def _extra(self, key, U, jet=None):
+        g = self.grid
+        if jet is None:
+            jet = self.op.jets(U, self.module.DEPENDS[key])
+        params = self.op._params({}, np.arange(g.size))
+        return getattr(self.module, f"{key}_residual")(*g.coords, jet, params)
+
+    def balance_gradient(self, U, nu_F, rel=1e-7) -> tuple[np.ndarray, float]:
+        """(∂B/∂U, ∂B/∂ν_F): the friction integrand at a node depends only on the jet there,
+        so ∂B/∂U = −ν_F Σ_m D_mᵀ (w ∂(friction)/∂jet_m), the jet derivatives by node-wise
+        central differences (generated extras have no Jacobian)."""
+        g = self.grid
+        key = "extra_nu_F_friction"
+        jet = self.op.jets(U, self.module.DEPENDS[key])
+        grad = np.zeros(self.op.size)
+        for name, values in jet.items():
+            s = rel * max(np.max(np.abs(values)), 1e-12)
+            plus = self._extra(key, U, {**jet, name: values + s})
+            minus = self._extra(key, U, {**jet, name: values - s})
+            coeff = -nu_F * self.weights * (plus - minus) / (2 * s)
+            k, index = self.op._jet_of[name]
+            grad[k * g.size : (k + 1) * g.size] += g.derivative(index).T @ coeff
+        return grad, -float(self.weights @ self._extra(key, U, jet))
+
+    def full_residual(self, X) -> np.ndarray:
+        U, nu_F, lam = self._split(X)
+        F = self._pde(U, nu_F, False) + lam * self.slack_column
+        rows = [F, [self.gauge_row @ U - self.num.gauge_offset]]
+        if self.use_balance:
+            rows.append([self.balance(U, nu_F)])
+        return np.concatenate([np.ravel(r) for r in rows])
+
+    def full_jacobian(self, X) -> sps.csc_matrix:
+        U, nu_F, lam = self._split(X)
+        _, J = self._pde(U, nu_F, True)
+        col = self.pde_nu_column(U, nu_F)[:, None]
+        if self.use_balance:
+            bU, bnu = self.balance_gradient(U, nu_F)
+            return sps.bmat(
+                [
+                    [J, col, self.slack_column[:, None]],
+                    [self.gauge_row, None, None],
+                    [bU[None, :], np.array([[bnu]]), None],
+                ],
+                format="csc",
+            )
+        return sps.bmat([[J, col], [self.gauge_row, None]], format="csc")
+
+    def _split(self, X):
+        n = self.op.size
+        lam = X[n + 1] if self.use_balance else 0.0
+        return X[:n], X[n], lam
+
+    # -- initial guess and Newton -------------------------------------------------------
+    def initial_guess(self, nu_F0: float) -> np.ndarray:
+        """u¹ = 0 and u² growing linearly from the gauge value on ∂ω_T0 with the mean strain
+        (τ0 + τ_max)/(2 Ē), Ē = Λ + 2μ; ν_F0 as given, λ = 0."""
+        Lam, mu = self.scene.lame
+        strain = (self.scene.tau0 + self.scene.tau_max) / (2 * (Lam + 2 * mu))
+        x2 = self.grid.coords[1]
+        u2 = self.num.gauge_offset + strain * (x2 + math.pi / 2) / self.scene.r0
+        X = [np.zeros(self.grid.size), u2, [nu_F0]]
+        if self.use_balance:
+            X.append([0.0])
+        return np.concatenate(X)
+
+    def interpolate_from(self, other: Solution) -> np.ndarray:
+        """Initial guess from a solution on another grid of the same domain (bilinear)."""
+        from scipy.interpolate import RegularGridInterpolator
+
+        pts = np.column_stack(self.grid.coords)
+        parts = []
+        for field_ in (other.u1, other.u2):
+            f = RegularGridInterpolator(other.grid.axes, field_, bounds_error=False,
+                                        fill_value=None)
+            parts.append(f(pts))
+        X = parts + [[other.nu_F]]
+        if self.use_balance:
+            X.append([other.slack])
+        return np.concatenate(X)
+
+    def solve(self, X0=None, nu_F0: float | None = None, max_active_set: int = 6) -> Solution:
+        """Newton's method from X0 (default `initial_guess` at the capstan value). For the
+        gauge t0_max, an active-set loop: fix u² at one T0 node, solve, move the gauge to the
+        node where u² on T0 is largest, until it stays."""
+        if X0 is None:
+            capstan = math.log(self.scene.tau_max / self.scene.tau0) / (math.pi / 2)
+            X0 = self.initial_guess(capstan if nu_F0 is None else nu_F0)
+        X = np.array(X0, dtype=float)
+        edge = self.grid.where(x2="min")
+        for _ in range(max_active_set):
+            sol = self._newton(X)
+            if self.num.gauge != "t0_max":
+                return sol
+            node = edge[np.argmax(sol.U[self.grid.size + edge])]
+            current = np.flatnonzero(self.gauge_row.toarray()[0])[0] - self.grid.size
+            if node == current:
+                return sol
+            self.gauge_row = self._gauge_row(node)
+            X = np.concatenate([sol.U, [sol.nu_F]] + ([[sol.slack]] if self.use_balance else []))
+        raise NewtonError(f"gauge t0_max: active set not settled in {max_active_set} solves",
+                          sol.history)
+
+    def _newton(self, X) -> Solution:
+        n = self.op.size
+        history, nus = [], []
+        for _ in range(self.num.max_iter):
+            F = self.full_residual(X)
+            history.append(float(np.max(np.abs(F))))
+            nus.append(float(X[n]))
+            if not np.all(np.isfinite(F)):
+                raise NewtonError("non-finite residual", history)
+            if len(history) > 3 and history[-1] > 1e6 * min(history):
+                raise NewtonError("Newton diverged", history)
+            dX = spla.spsolve(self.full_jacobian(X), -F)
+            X = X + dX
+            dU = np.max(np.abs(dX[:n])) / max(np.max(np.abs(X[:n])), 1e-300)
+            if abs(dX[n]) < self.num.newton_tol and dU < self.num.newton_tol:
+                F = self.full_residual(X)
+                history.append(float(np.max(np.abs(F))))
+                nus.append(float(X[n]))
+                U, nu_F, lam = self._split(X)
+                return Solution(float(nu_F), self.grid, U.copy(), float(lam), history, nus,
+                                self.scene, self.num, self.op)
+        raise NewtonError(
+            f"Newton did not converge in {self.num.max_iter} iterations "
+            f"(last |d nu_F| = {abs(dX[n]):.2e}, |dU|/|U| = {dU:.2e})",
+            history,
+        )
+
+
+def solve(scene: Scene, numerics: Numerics, initial: Solution | None = None) -> Solution:
+    """Solve one scene; ``initial`` (any grid) seeds Newton by interpolation."""
+    problem = MembraneProblem(scene, numerics)
+    X0 = problem.interpolate_from(initial) if initial is not None else None
+    return problem.solve(X0)
+
+
+def refine(numerics: Numerics, factor: int = 2) -> Numerics:
+    """The grid with spacing divided by ``factor`` (n − 1 → factor (n − 1))."""
+    return replace(numerics, n1=factor * (numerics.n1 - 1) + 1, n2=factor * (numerics.n2 - 1) + 1)
