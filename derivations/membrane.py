@@ -325,6 +325,7 @@ def integral_relation(variant: str = "derived", regularised: bool = False) -> di
     return {k: _concrete(v) for k, v in out.items()}
 
 
+@cache
 def membrane_equations(variant: str = "derived", regularised: bool = False) -> EquationSet:
     """The Section 2.3 membrane as an `EquationSet` (paper's φ substituted).
 
