@@ -33,13 +33,15 @@
 # %%
 import time
 
+import numpy as np
 import sympy as sp
 from IPython.display import Math, display
+from scipy.integrate import dblquad, quad
 
 from derivations import belt
 from derivations import membrane as M
 from derivations.membrane import Lambda, V, mu, rho, u1, u2
-from derivations.surface import c, paper_profile, simp, x1, x2
+from derivations.surface import c, ell, paper_profile, r0, simp, x1, x2
 
 start = time.perf_counter()
 equation_sets = {v: M.membrane_equations(v) for v in ("derived", "printed")}
@@ -276,4 +278,24 @@ print(
 )
 print(f"with the printed sqrt(2): {float(nu_derived / sp.sqrt(2)):.4f}")
 print(f"capstan limit rho -> 0: {float(belt.capstan_limit().subs(base)):.4f} (paper: 0.258)")
+
+# %% [markdown]
+# For $c \neq 0$ the edge and body terms of (10) and of the derived balance differ too; they
+# do not depend on $u$, so their integrals (the numerator of $\nu_F$) can be compared
+# directly (SciPy quadrature, default tolerances; $\varrho = 0.01$, $\tau_{\max} = 3/2$).
+
+# %%
+for c_value in (sp.Rational(1, 8), sp.Rational(9, 40), sp.Rational(-1, 10)):
+    vals = {rho: 0.01, M.g: 9.81, V: 0.01, M.tau0: 1, M.tau_max: 1.5, c: c_value, ell: 1, r0: 1}
+    numerator = {}
+    for variant in ("derived", "printed"):
+        ir = M.integral_relation(variant)
+        edge = sp.lambdify(x1, ir["edge"].subs(vals))
+        body = sp.lambdify((x2, x1), ir["body"].subs(vals))  # dblquad's f(y, x)
+        numerator[variant] = quad(edge, 0, 1)[0] + dblquad(body, 0, 1, -np.pi / 2, 0)[0]
+    change = numerator["printed"] / numerator["derived"] - 1
+    print(
+        f"c = {c_value}: edge + body derived {numerator['derived']:.5f}, "
+        f"printed {numerator['printed']:.5f} ({100 * change:+.2f} %)"
+    )
 print(f"notebook ran in {time.perf_counter() - start:.1f} s")
