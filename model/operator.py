@@ -65,8 +65,9 @@ class DiscreteOperator:
     def _call(self, key, kind, U, nodes, params):
         nodes = np.asarray(nodes)
         if key not in self.module.DEPENDS:
-            raise KeyError(f"{self.module.NAME} has no residual {key!r}; it has "
-                           f"{sorted(self.module.DEPENDS)}")
+            raise KeyError(
+                f"{self.module.NAME} has no residual {key!r}; it has {sorted(self.module.DEPENDS)}"
+            )
         jet = {n: v[nodes] for n, v in self.jets(U, self.module.DEPENDS[key]).items()}
         p = self._params(params, nodes)
         x = [c[nodes] for c in self.grid.coords]
@@ -118,9 +119,9 @@ class System:
         owner = np.full(op.size, -1)
         for b, block in enumerate(blocks):
             nodes, key, *rest = block
+            if key.startswith("extra_") or key not in op.module.DEPENDS:
+                raise ValueError(f"block {b}: {key} is an extra scalar or not a residual")
             component = rest[0] if rest else int(key.rsplit("_", 1)[1])
-            if key.startswith("extra_"):
-                raise ValueError(f"block {b}: {key} is an extra scalar, not a residual")
             rows = component * op.grid.size + np.asarray(nodes)
             taken = owner[rows] >= 0
             if taken.any():
