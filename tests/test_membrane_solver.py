@@ -1,0 +1,194 @@
+"""The Section 2.3 membrane solver (model.membrane): convergence, Jacobian, balance, symmetry,
+belt and capstan limits, gauge and ε, parameter checks."""
+
+import math
+import warnings
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import scipy.sparse.linalg as spla
+import sympy as sp
+
+from model.belt import belt_nu_F, capstan_nu_F
+from model.membrane import MembraneProblem, NewtonError, Numerics, Scene, solve
+from model.validation import ParameterError
+
+warnings.filterwarnings("ignore", message="divide by zero", category=RuntimeWarning)
+BASE = Scene()
+COARSE = Numerics(n1=17, n2=25)
+MEDIUM = Numerics(n1=33, n2=49)
+
+
+def test_newton_converges_quadratically():
+    sol = solve(BASE, MEDIUM)
+    r = sol.history
+    assert r[-1] < 1e-10
+    # residual r_{k+1} <= C r_k^2 over the last contracting steps (C measured ~ 1e2..1e5)
+    k = next(i for i in range(len(r)) if r[i] < 1e-2)
+    assert r[k + 1] < 1e6 * r[k] ** 2 and r[k + 1] < 1e-3 * r[k], r
+
+
+def test_jacobian_matches_finite_differences():
+    prob = MembraneProblem(BASE, COARSE)
+    sol = prob.solve()
+    X = np.concatenate([sol.U, [sol.nu_F, sol.slack]])
+    rng = np.random.default_rng(1)
+    v = rng.standard_normal(X.size) * np.concatenate([np.full(sol.U.size, 1e-4), [1e-2, 1e-3]])
+    h = 1e-3
+    fd = (prob.full_residual(X + h * v) - prob.full_residual(X - h * v)) / (2 * h)
+    jv = prob.full_jacobian(X) @ v
+    assert np.max(np.abs(fd - jv)) < 1e-6 * np.max(np.abs(jv))
+
+
+def test_bordered_jacobian_is_nonsingular_at_the_solution():
+    prob = MembraneProblem(BASE, COARSE)
+    sol = prob.solve()
+    X = np.concatenate([sol.U, [sol.nu_F, sol.slack]])
+    lu = spla.splu(prob.full_jacobian(X))
+    assert np.all(np.abs(lu.U.diagonal()) > 0)
+
+
+def test_kinetic_reading_at_c0_is_the_belt_equation():
+    """Kinetic friction on the cylinder: the 2-D ν_F converges (order 2) to the belt value."""
+    num = replace(COARSE, friction="kinetic")
+    a, b = (solve(BASE, n).nu_F for n in (num, replace(MEDIUM, friction="kinetic")))
+    belt = belt_nu_F(1.5, rho=0.01, V=0.01, g=9.81)
+    assert abs(b - belt) < 1e-5
+    assert abs(a - belt) / abs(b - belt) > 3.0  # second order: ratio ~4
+
+
+def test_law8_with_zero_poisson_ratio_tends_to_the_belt_equation():
+    """ν = 0: u¹ ≡ 0 and law (8) points along x²; first-order convergence (the friction
+    direction jumps on ∂ω_T0 where u² = 0) toward the belt value."""
+    scene = replace(BASE, nu=0.0)
+    a, b = (solve(scene, n).nu_F for n in (COARSE, MEDIUM))
+    belt = belt_nu_F(1.5, rho=0.01, V=0.01, g=9.81)
+    assert abs(b - belt) < abs(a - belt) < 5e-3
+    assert abs(b - belt) < 2.5e-3
+
+
+def test_rho_zero_gives_capstan():
+    """ϱ = 0 (kinetic reading, c = 0): ν_F -> ln(3/2)/(π/2) at second order."""
+    scene = replace(BASE, rho=0.0)
+    a, b = (solve(scene, replace(n, friction="kinetic")).nu_F for n in (COARSE, MEDIUM))
+    capstan = capstan_nu_F(1.5)
+    assert abs(b - capstan) < 5e-5 and abs(a - capstan) / abs(b - capstan) > 3.0
+
+
+def test_solution_symmetric_about_midline_and_half_grid_agrees():
+    full = solve(BASE, replace(COARSE, symmetric=False))
+    u1, u2 = full.u1, full.u2
+    scale = np.max(np.abs(u2))
+    assert np.max(np.abs(u1 + u1[::-1, :])) < 1e-8 * scale
+    assert np.max(np.abs(u2 - u2[::-1, :])) < 1e-8 * scale
+    half = solve(BASE, COARSE)
+    assert abs(full.nu_F - half.nu_F) < 2e-3  # both O(h) from the limit; same grid spacing
+
+
+def test_global_moment_balance_holds_to_discretisation_accuracy():
+    """With the balance row dropped (ν_F from the discrete compatibility), the moment
+    balance (5) evaluated on the solution -> 0 at second order (kinetic reading, smooth)."""
+    out = []
+    for n in (COARSE, MEDIUM):
+        num = replace(n, balance="none", friction="kinetic")
+        prob = MembraneProblem(BASE, num)
+        sol = prob.solve()
+        out.append(abs(prob.balance(sol.U, sol.nu_F)))
+    assert out[1] < 2e-4 * 0.5 and out[0] / out[1] > 3.0
+
+
+def test_slack_vanishes_under_refinement():
+    s = [abs(solve(BASE, replace(n, friction="kinetic")).slack) for n in (COARSE, MEDIUM)]
+    assert s[0] / s[1] > 3.0 and s[1] < 1e-3
+
+
+def test_nu_F_independent_of_eps():
+    a = solve(BASE, replace(COARSE, eps=1e-7)).nu_F
+    b = solve(BASE, replace(COARSE, eps=1e-11)).nu_F
+    assert abs(a - b) < 1e-10
+
+
+def test_gauge_dependence_is_monotone_and_kinetic_limit():
+    """ν_F falls as the rigid rotation lifts u² on ∂ω_T0; a large lift gives the kinetic value."""
+    nus = [solve(BASE, replace(COARSE, gauge="t0_mean", gauge_offset=o)).nu_F
+           for o in (-1e-4, 0.0, 1e-4, 1e-2)]
+    assert all(a > b for a, b in zip(nus, nus[1:], strict=False))
+    kinetic = solve(BASE, replace(COARSE, friction="kinetic")).nu_F
+    assert abs(nus[-1] - kinetic) < 1e-5
+
+
+def test_t0_max_gauge_keeps_u2_nonpositive_on_T0():
+    sol = solve(replace(BASE, c=0.1), COARSE)
+    assert np.max(sol.u2[:, 0]) <= 1e-15 * np.max(np.abs(sol.u2))
+
+
+def _manufactured_error(n1, n2):
+    """Max error, modulo the rigid rotation, of the discrete solution for the forcing of a
+    smooth u* (interior, boundary and symmetry rows, ν_F fixed, no gauge or balance row)."""
+    x1, x2 = sp.symbols("x1 x2")
+    u1s = 2e-4 * sp.sin(2 * sp.pi * x1) * (1 + x2)
+    u2s = 1e-3 * (2 + x2 + 0.3 * sp.cos(2 * sp.pi * x1) * sp.sin(x2))
+    prob = MembraneProblem(replace(BASE, c=0.1), Numerics(n1=n1, n2=n2, balance="none"))
+    g = prob.grid
+    X1, X2 = g.coords
+    jets = {}
+    for name, f in (("u1", u1s), ("u2", u2s)):
+        for idx in ((), (0,), (1,), (0, 0), (0, 1), (1, 1)):
+            d = sp.diff(f, *[(x1, x2)[i] for i in idx]) if idx else f
+            key = name + ("_" + "".join(str(i + 1) for i in idx) if idx else "")
+            jets[key] = sp.lambdify((x1, x2), d, "numpy")(X1, X2) * np.ones_like(X1)
+    nu_F = 0.2
+    params = prob.op._params({"nu_F": nu_F}, np.arange(g.size))
+    exact = np.concatenate([jets["u1"], jets["u2"]])
+    forcing = []
+    for nodes, key in prob.blocks:
+        p = {k: (v[nodes] if np.ndim(v) else v) for k, v in params.items()}
+        jn = {k: v[nodes] for k, v in jets.items()}
+        forcing.append(getattr(prob.module, f"{key}_residual")(X1[nodes], X2[nodes], jn, p))
+    forcing.append(np.zeros(len(prob.sym_u1) + len(prob.sym_d1u2)))
+    forcing = np.concatenate(forcing)
+    U = exact.copy()
+    for _ in range(8):
+        F, J = prob._pde(U, nu_F, True)
+        dU = spla.spsolve(J.tocsc(), -(F - forcing))
+        U += dU
+        if np.max(np.abs(dU)) < 1e-14:
+            break
+    e = U - exact
+    n = g.size
+    e[n:] -= np.mean(e[n:])  # modulo the rigid rotation u² + const (weakly fixed by friction)
+    return np.max(np.abs(e))
+
+
+def test_manufactured_solution_second_order_with_boundary_and_symmetry_rows():
+    errs = [_manufactured_error(n1, n2) for n1, n2 in ((17, 25), (33, 49))]
+    order = math.log2(errs[0] / errs[1])
+    assert abs(order - 2) < 0.2, (errs, order)
+
+
+@pytest.mark.parametrize(
+    "scene, numerics",
+    [
+        (dict(c=1.0), {}),
+        (dict(c=1.5), {}),
+        (dict(tau_max=1.0), {}),
+        (dict(tau_max=0.5), {}),
+        (dict(nu=0.5), {}),
+        (dict(nu=-1.0), {}),
+        (dict(E=0.0), {}),
+        (dict(rho=-0.01), {}),
+        ({}, dict(n1=3, n2=25)),
+        ({}, dict(n1=16, n2=25)),
+        ({}, dict(gauge="none")),
+    ],
+)
+def test_bad_parameters_raise_before_any_solve(scene, numerics):
+    with pytest.raises(ParameterError):
+        MembraneProblem(replace(BASE, **scene), replace(COARSE, **numerics))
+
+
+def test_newton_failure_raises_with_history():
+    with pytest.raises(NewtonError) as info:
+        solve(BASE, replace(COARSE, max_iter=2))
+    assert len(info.value.history) == 2
