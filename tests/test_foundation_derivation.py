@@ -154,3 +154,21 @@ def test_equation_set():
     shear = t_alpha[0] ** 2 + t_alpha[1] ** 2 / r**2
     assert vanishes_at_random_points(es.extras["shear_squared"] - shear)
     assert vanishes_at_random_points(es.extras["stress_squared"] - shear - T[2, 2] ** 2)
+
+
+def test_rigid_motions_are_strain_free():
+    """Translations (1, 0, 0)_E, (0, 1, 0)_E and the rotation about the axis, in components
+    (u^1, u^2, u^3): (1, 0, 0), (0, cos(theta)/r, sin(theta)), (0, 1, 0), have E_ij = 0."""
+    for v in [(1, 0, 0), (0, sp.cos(x2) / r, sp.sin(x2)), (0, 1, 0)]:
+        assert sp.simplify(fnd.strain([sp.sympify(c) for c in v])) == sp.zeros(3, 3)
+
+
+def test_lame_thick_cylinder():
+    """Lame's solution u^3 = A r + B/r (plane strain) solves the Navier-Lame equations with the
+    radial traction T^3_3 = 2(lam_bar + mu_bar) A - 2 mu_bar B/r^2."""
+    A, B = sp.symbols("A B")
+    subs = {u1: 0, u2: 0, u3: A * r + B / r}
+    for eq in fnd.navier_lame():
+        assert sp.simplify(eq.subs(subs).doit()) == 0
+    T33 = fnd.traction()[2].subs(subs).doit()
+    assert sp.simplify(T33 - (2 * (lam_bar + mu_bar) * A - 2 * mu_bar * B / r**2)) == 0
