@@ -87,8 +87,6 @@ def generate_module(eqs: EquationSet, source: str) -> str:
         f"{input_sha256(eqs)}",
         '"""',
         "",
-        "import functools  # noqa: F401  (used by printed Min/Max)",
-        "",
         "import numpy",
         "",
         f"NAME = {eqs.name!r}",
@@ -157,4 +155,6 @@ def generate_module(eqs: EquationSet, source: str) -> str:
                 + "    }",
             )
         )
+    if "functools." in "".join(blocks[1:]):  # the printer writes Min/Max with reduce
+        blocks[0] = blocks[0].replace("import numpy", "import functools\n\nimport numpy", 1)
     return "\n\n\n".join(blocks) + "\n"

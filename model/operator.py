@@ -62,13 +62,15 @@ class DiscreteOperator:
             out[name] = self.grid.derivative(index) @ u[k]
         return out
 
-    def _call(self, key, kind, U, nodes, params):
+    def _call(self, key, kind, U, nodes, params, jets):
         nodes = np.asarray(nodes)
         if key not in self.module.DEPENDS:
             raise KeyError(
                 f"{self.module.NAME} has no residual {key!r}; it has {sorted(self.module.DEPENDS)}"
             )
-        jet = {n: v[nodes] for n, v in self.jets(U, self.module.DEPENDS[key]).items()}
+        deps = self.module.DEPENDS[key]
+        jets = jets if jets is not None else self.jets(U, deps)
+        jet = {n: jets[n][nodes] for n in deps}
         p = self._params(params, nodes)
         x = [c[nodes] for c in self.grid.coords]
         return getattr(self.module, f"{key}_{kind}")(*x, jet, p)
@@ -86,14 +88,15 @@ class DiscreteOperator:
                 )
         return p
 
-    def residual(self, key: str, U, nodes, params=None) -> np.ndarray:
-        """Residual ``key`` at ``nodes`` (flat node indices); ``params`` override values."""
-        return self._call(key, "residual", U, nodes, params)
+    def residual(self, key: str, U, nodes, params=None, jets=None) -> np.ndarray:
+        """Residual ``key`` at ``nodes`` (flat node indices); ``params`` override values;
+        ``jets`` = ``self.jets(U)`` if already computed."""
+        return self._call(key, "residual", U, nodes, params, jets)
 
-    def jacobian(self, key: str, U, nodes, params=None) -> sps.csr_matrix:
+    def jacobian(self, key: str, U, nodes, params=None, jets=None) -> sps.csr_matrix:
         """∂(residual key at nodes)/∂U = Σ_m diag(∂R/∂jet_m) D_m[nodes, :], per unknown block."""
         nodes = np.asarray(nodes)
-        coeffs = self._call(key, "jacobian", U, nodes, params)
+        coeffs = self._call(key, "jacobian", U, nodes, params, jets)
         blocks = [None] * self.n_unknowns
         for name, c in coeffs.items():
             k, index = self._jet_of[name]
@@ -146,13 +149,15 @@ class System:
     def F(self, U, params=None) -> np.ndarray:
         """The stacked residual vector."""
         out = np.empty(self.op.size)
+        jets = self.op.jets(U)
         for nodes, key, rows in self.blocks:
-            out[rows] = self.op.residual(key, U, nodes, params)
+            out[rows] = self.op.residual(key, U, nodes, params, jets)
         return out
 
     def J(self, U, params=None) -> sps.csr_matrix:
         """The sparse Jacobian ∂F/∂U (CSR)."""
-        parts = [self.op.jacobian(key, U, nodes, params) for nodes, key, _ in self.blocks]
+        jets = self.op.jets(U)
+        parts = [self.op.jacobian(key, U, nodes, params, jets) for nodes, key, _ in self.blocks]
         rows = np.concatenate([r for _, _, r in self.blocks])
         stacked = sps.vstack(parts, format="csr")
         perm = sps.csr_matrix(

@@ -5,14 +5,12 @@ Equation set 'foundation'; SHA-256 of EquationSet.srepr():
 14e4a440488284a392186499ff3376c95ab2d269ab977d0d39c9c0e762bad90a
 """
 
-import functools  # noqa: F401  (used by printed Min/Max)
-
 import numpy
 
 NAME = 'foundation'
 SOURCE = 'derivations.foundation.foundation_equations()'
 INPUT_SHA256 = '14e4a440488284a392186499ff3376c95ab2d269ab977d0d39c9c0e762bad90a'
-CODEGEN_SHA256 = '35e59d38cba778313b0fdabef4c6dc36f6747e64a4b341698e546b1225f20e7f'
+CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
 COORDS = ('x1', 'x2', 'x3')
 UNKNOWNS = ('u1', 'u2', 'u3')
 PARAMS = ('lam_bar', 'mu_bar')

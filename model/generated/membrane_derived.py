@@ -5,14 +5,12 @@ Equation set 'membrane_derived'; SHA-256 of EquationSet.srepr():
 0ec6a407fb7d293f09f1665c536a90008a9c6f39e56dffcefc7cb88cd5d084b9
 """
 
-import functools  # noqa: F401  (used by printed Min/Max)
-
 import numpy
 
 NAME = 'membrane_derived'
 SOURCE = "derivations.membrane.membrane_equations('derived')"
 INPUT_SHA256 = '0ec6a407fb7d293f09f1665c536a90008a9c6f39e56dffcefc7cb88cd5d084b9'
-CODEGEN_SHA256 = '35e59d38cba778313b0fdabef4c6dc36f6747e64a4b341698e546b1225f20e7f'
+CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('Lambda', 'V', 'c', 'g', 'l', 'mu', 'nu_F', 'r0', 'rho', 'tau0', 'tau_max')

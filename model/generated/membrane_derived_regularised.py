@@ -5,14 +5,12 @@ Equation set 'membrane_derived_regularised'; SHA-256 of EquationSet.srepr():
 f21dfc96c9a2fc72ba55f9b906ba69a5521e6c94256e0039715a9047be2ea6b2
 """
 
-import functools  # noqa: F401  (used by printed Min/Max)
-
 import numpy
 
 NAME = 'membrane_derived_regularised'
 SOURCE = "derivations.membrane.membrane_equations('derived', regularised=True)"
 INPUT_SHA256 = 'f21dfc96c9a2fc72ba55f9b906ba69a5521e6c94256e0039715a9047be2ea6b2'
-CODEGEN_SHA256 = '35e59d38cba778313b0fdabef4c6dc36f6747e64a4b341698e546b1225f20e7f'
+CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('Lambda', 'V', 'c', 'eps', 'g', 'l', 'mu', 'nu_F', 'r0', 'rho', 'tau0', 'tau_max')

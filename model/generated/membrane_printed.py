@@ -5,14 +5,12 @@ Equation set 'membrane_printed'; SHA-256 of EquationSet.srepr():
 d73c9499df026f46052c7d7b4446da6b074b3411736dadc4e09fb799c9b04d99
 """
 
-import functools  # noqa: F401  (used by printed Min/Max)
-
 import numpy
 
 NAME = 'membrane_printed'
 SOURCE = "derivations.membrane.membrane_equations('printed')"
 INPUT_SHA256 = 'd73c9499df026f46052c7d7b4446da6b074b3411736dadc4e09fb799c9b04d99'
-CODEGEN_SHA256 = '35e59d38cba778313b0fdabef4c6dc36f6747e64a4b341698e546b1225f20e7f'
+CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('Lambda', 'V', 'c', 'g', 'l', 'mu', 'nu_F', 'r0', 'rho', 'tau0', 'tau_max')

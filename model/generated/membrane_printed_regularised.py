@@ -5,14 +5,12 @@ Equation set 'membrane_printed_regularised'; SHA-256 of EquationSet.srepr():
 96a1785a25f9e2fbf1d7812ebb4a71aaa5915cd72133c001827db696e9dbed9e
 """
 
-import functools  # noqa: F401  (used by printed Min/Max)
-
 import numpy
 
 NAME = 'membrane_printed_regularised'
 SOURCE = "derivations.membrane.membrane_equations('printed', regularised=True)"
 INPUT_SHA256 = '96a1785a25f9e2fbf1d7812ebb4a71aaa5915cd72133c001827db696e9dbed9e'
-CODEGEN_SHA256 = '35e59d38cba778313b0fdabef4c6dc36f6747e64a4b341698e546b1225f20e7f'
+CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('Lambda', 'V', 'c', 'eps', 'g', 'l', 'mu', 'nu_F', 'r0', 'rho', 'tau0', 'tau_max')

@@ -5,14 +5,12 @@ Equation set 'shell_limiting_printed'; SHA-256 of EquationSet.srepr():
 a884404c27da2aef305be1f80811e32bee1a7a5254fb941828c5681893a8f22a
 """
 
-import functools  # noqa: F401  (used by printed Min/Max)
-
 import numpy
 
 NAME = 'shell_limiting_printed'
 SOURCE = "derivations.shell.shell_equations('limiting', 'printed')"
 INPUT_SHA256 = 'a884404c27da2aef305be1f80811e32bee1a7a5254fb941828c5681893a8f22a'
-CODEGEN_SHA256 = '35e59d38cba778313b0fdabef4c6dc36f6747e64a4b341698e546b1225f20e7f'
+CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
 COORDS = ('x1', 'x2', 'x3')
 UNKNOWNS = ('u1', 'u2', 'u3')
 PARAMS = ('Lambda', 'a', 'h', 'lam_bar', 'mu', 'mu_bar', 'nu_F', 'tau0', 'tau_max')

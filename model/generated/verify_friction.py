@@ -5,14 +5,12 @@ Equation set 'verify_friction'; SHA-256 of EquationSet.srepr():
 779f151915f3b895ae5b95b6d936561c13670769a5d5a9acac65135b44f086c2
 """
 
-import functools  # noqa: F401  (used by printed Min/Max)
-
 import numpy
 
 NAME = 'verify_friction'
 SOURCE = 'derivations.generate.verify_friction()'
 INPUT_SHA256 = '779f151915f3b895ae5b95b6d936561c13670769a5d5a9acac65135b44f086c2'
-CODEGEN_SHA256 = '35e59d38cba778313b0fdabef4c6dc36f6747e64a4b341698e546b1225f20e7f'
+CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('mu', 'nu_F')

@@ -5,14 +5,12 @@ Equation set 'verify_laplace_cylinder'; SHA-256 of EquationSet.srepr():
 0d8ffcaba108f73651a480b75a1f475b200403e9cfec8647ea1477d4587b65e7
 """
 
-import functools  # noqa: F401  (used by printed Min/Max)
-
 import numpy
 
 NAME = 'verify_laplace_cylinder'
 SOURCE = 'derivations.generate.verify_laplace_cylinder()'
 INPUT_SHA256 = '0d8ffcaba108f73651a480b75a1f475b200403e9cfec8647ea1477d4587b65e7'
-CODEGEN_SHA256 = '35e59d38cba778313b0fdabef4c6dc36f6747e64a4b341698e546b1225f20e7f'
+CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
 COORDS = ('x1', 'x2', 'x3')
 UNKNOWNS = ('u1',)
 PARAMS = ('k',)

@@ -5,14 +5,12 @@ Equation set 'verify_laplace_sphere'; SHA-256 of EquationSet.srepr():
 df34efd07fdb8fe7caac9e5e2bc3db113f17324498c6f64ead4c3b3b0b823fbc
 """
 
-import functools  # noqa: F401  (used by printed Min/Max)
-
 import numpy
 
 NAME = 'verify_laplace_sphere'
 SOURCE = 'derivations.generate.verify_laplace_sphere()'
 INPUT_SHA256 = 'df34efd07fdb8fe7caac9e5e2bc3db113f17324498c6f64ead4c3b3b0b823fbc'
-CODEGEN_SHA256 = '35e59d38cba778313b0fdabef4c6dc36f6747e64a4b341698e546b1225f20e7f'
+CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1',)
 PARAMS = ('R', 'alpha', 'k')

@@ -5,14 +5,12 @@ Equation set 'verify_navier_polar'; SHA-256 of EquationSet.srepr():
 eb8689136475a4575d913b39a11dd687ac5f4599afac1d05c5f3a7b265179e95
 """
 
-import functools  # noqa: F401  (used by printed Min/Max)
-
 import numpy
 
 NAME = 'verify_navier_polar'
 SOURCE = 'derivations.generate.verify_navier_polar()'
 INPUT_SHA256 = 'eb8689136475a4575d913b39a11dd687ac5f4599afac1d05c5f3a7b265179e95'
-CODEGEN_SHA256 = '35e59d38cba778313b0fdabef4c6dc36f6747e64a4b341698e546b1225f20e7f'
+CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('lam', 'mu')
