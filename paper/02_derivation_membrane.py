@@ -36,7 +36,6 @@ import time
 import numpy as np
 import sympy as sp
 from IPython.display import Math, display
-from scipy.integrate import dblquad, quad
 
 from derivations import belt
 from derivations import membrane as M
@@ -282,20 +281,33 @@ print(f"capstan limit rho -> 0: {float(belt.capstan_limit().subs(base)):.4f} (pa
 # %% [markdown]
 # For $c \neq 0$ the edge and body terms of (10) and of the derived balance differ too; they
 # do not depend on $u$, so their integrals (the numerator of $\nu_F$) can be compared
-# directly (SciPy quadrature, default tolerances; $\varrho = 0.01$, $\tau_{\max} = 3/2$).
+# directly ($\varrho = 0.01$, $\tau_{\max} = 3/2$; 40- and 80-point Gauss–Legendre rules per
+# direction, the difference between the two is printed as the quadrature error).
+
 
 # %%
+relations = {v: M.integral_relation(v) for v in ("derived", "printed")}
+
+
+def numerator(variant, vals, n):
+    """∫₀ˡ edge dx¹ + ∬_ω body dx¹dx² of `integral_relation` with n × n Gauss–Legendre nodes."""
+    ir = relations[variant]
+    t, w = np.polynomial.legendre.leggauss(n)
+    s1, w1 = (t + 1) / 2, w / 2  # x¹ ∈ (0, 1)
+    s2, w2 = (t - 1) * np.pi / 4, w * np.pi / 4  # x² ∈ (−π/2, 0)
+    edge = sp.lambdify(x1, ir["edge"].subs(vals))(s1)
+    X1, X2 = np.meshgrid(s1, s2, indexing="ij")
+    body = sp.lambdify((x1, x2), ir["body"].subs(vals))(X1, X2)
+    return w1 @ edge + w1 @ body @ w2
+
+
 for c_value in (sp.Rational(1, 8), sp.Rational(9, 40), sp.Rational(-1, 10)):
     vals = {rho: 0.01, M.g: 9.81, V: 0.01, M.tau0: 1, M.tau_max: 1.5, c: c_value, ell: 1, r0: 1}
-    numerator = {}
-    for variant in ("derived", "printed"):
-        ir = M.integral_relation(variant)
-        edge = sp.lambdify(x1, ir["edge"].subs(vals))
-        body = sp.lambdify((x2, x1), ir["body"].subs(vals))  # dblquad's f(y, x)
-        numerator[variant] = quad(edge, 0, 1)[0] + dblquad(body, 0, 1, -np.pi / 2, 0)[0]
-    change = numerator["printed"] / numerator["derived"] - 1
+    num = {v: numerator(v, vals, 80) for v in ("derived", "printed")}
+    err = max(abs(numerator(v, vals, 40) - num[v]) for v in num)
+    change = num["printed"] / num["derived"] - 1
     print(
-        f"c = {c_value}: edge + body derived {numerator['derived']:.5f}, "
-        f"printed {numerator['printed']:.5f} ({100 * change:+.2f} %)"
+        f"c = {c_value}: edge + body derived {num['derived']:.5f}, printed "
+        f"{num['printed']:.5f} ({100 * change:+.2f} %; quadrature error {err:.0e})"
     )
 print(f"notebook ran in {time.perf_counter() - start:.1f} s")
