@@ -296,3 +296,9 @@ def test_second_order(case):
     report = "\n".join(f"  {k}: {o}" for k, o in sorted(orders.items()))
     assert not bad, f"{case.id}: observed orders off 2 by > 0.2: {bad}\nall orders:\n{report}"
     assert any(o != "exact" for o in orders.values()), f"{case.id}: nothing was measured"
+
+
+def test_every_generated_target_has_a_case():
+    """No generated operator escapes the manufactured-solution check."""
+    missing = sorted(set(TARGETS) - {c.target for c in CASES})
+    assert not missing, f"generation targets without a manufactured case: {missing}"
