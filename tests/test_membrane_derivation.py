@@ -219,6 +219,9 @@ def test_integral_relation_against_eq10(m):
     assert zero(derived["body"] - rho * g * J[1] * psi2**2 * area)
     speed = sp.sqrt(psi1**2 * u1**2 + psi2**2 * u2**2)
     assert zero(derived["friction"] - F3 * psi2**2 * u2 / speed * area)
+    # Eq. (9): ν_F ∫ (F_αγ τ^αγ + g³ − ϱ F_αγ v^α v^γ) u^α w_α/|u| + ... = 0, g³ = ϱgJ³
+    eq9 = (m.normal_stress + rho * g * J[2] - rho * F22 * V**2) * psi2**2 * u2 / speed * area
+    assert zero(eq9 + derived["friction"])
     assert zero(
         EQ10["body"]
         - derived["body"]
