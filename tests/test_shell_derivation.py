@@ -170,6 +170,22 @@ def test_limiting_as_printed_differs():
     assert P[2] == L[2] == shell.friction_indicator()
 
 
+def test_limiting_as_printed_is_tangential_plus_printed_normal_row():
+    """What the printed set is: Tan^b(u_bar) + u^b/(2 nu_F s) x (the printed third bonded row
+    at u_bar), which equals derived/nu_F only for a = 1 (the factor should be 1/(2 a nu_F s)),
+    plus (mu/(4 a nu_F^2) - mu_bar/(4 h nu_F^2)) u^b (printed Lambda + mu for Lambda + 2 mu,
+    lam_bar + mu_bar for lam_bar) and -(1/h)(T^b_3(u) - T^b_3(u_bar))."""
+    P = shell.limiting_printed()
+    tan = [shell.substitute_u3_bar(e) for e in shell.bonded_derived()[:2]]
+    row3 = shell.substitute_u3_bar(shell.bonded_printed()[2])
+    t = shell.foundation_traction()
+    for b in range(2):
+        combination = tan[b] + UT[b] / (2 * nu_F * S) * row3
+        found = (mu / (4 * a * nu_F**2) - mu_bar / (4 * h * nu_F**2)) * UT[b]
+        found -= (t[b] - shell.substitute_u3_bar(t[b])) / h
+        assert sp.simplify(sp.expand(P[b] - combination - found)) == 0
+
+
 def test_limiting_depends_on_u3_only_through_d3():
     """In the derived limiting rows u^3 enters only as d_3 u^3 (u_bar^3 replaces the trace)."""
     es = shell.shell_equations("limiting", "derived")
