@@ -222,7 +222,10 @@ show(r"L^1/\nu_F", sp.expand(L[0] / nu_F))
 # $-(\Lambda+2\mu)/(4a^2\nu_F^2)$ and $-\bar\lambda/(4ah\nu_F^2)$ (printed $-(\Lambda+\mu)/
 # (4a\nu_F^2)$ and $-(\bar\lambda+\bar\mu)/(4h\nu_F^2)$), the bracket's prefactor is
 # $1/(2a\nu_F)$, and the printed $\mathrm{Tr}(T^\beta_3(u))$ uses $u$ where Section 3.2 has
-# $\bar u$ (equal where the constraint holds in a neighbourhood).
+# $\bar u$ (equal where the constraint holds in a neighbourhood). Equivalently, the printed set
+# is $\mathrm{Tan}^\beta(\bar u) + u^\beta/(2\nu_F s)$ times the printed third bonded row at
+# $\bar u$ (the stated combination, with that row not divided by $a$), with $\Lambda+\mu$ for
+# $\Lambda+2\mu$ and $\bar\lambda+\bar\mu$ for $\bar\lambda$ in the terms from $\bar u^3$.
 
 # %%
 s = shell.slip()
