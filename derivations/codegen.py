@@ -1,11 +1,12 @@
 """Code generation: an `EquationSet` -> the text of a plain NumPy module.
 
 For every residual R (interior, boundary and extra, keys as `EquationSet.residuals`) the module
-defines ``<key>_residual(x1, ..., jet, p)`` -> R evaluated node-wise, and for interior and
-boundary residuals ``<key>_jacobian(x1, ..., jet, p)`` -> {jet name: ∂R/∂(jet symbol)} for
-every jet symbol R depends on (for a linear equation: its coefficient fields; for the friction
-terms: what Newton needs). ``jet`` and ``p`` are mappings from names to arrays or scalars;
-results are broadcast to the common shape of the coordinates, the jets and the parameters used.
+defines ``<key>_residual(x1, ..., jet, p)`` -> R evaluated node-wise, and
+``<key>_jacobian(x1, ..., jet, p)`` -> {jet name: ∂R/∂(jet symbol)} for every jet symbol R
+depends on (for a linear equation: its coefficient fields; for the friction terms: what Newton
+needs; for extras: the bordered row of an integral constraint). ``jet`` and ``p`` are mappings
+from names to arrays or scalars; results are broadcast to the common shape of the coordinates,
+the jets and the parameters used.
 Common subexpressions are eliminated with `sympy.cse`; output is deterministic (sorted keys, no
 timestamps, numbered CSE names), so the same equation set gives byte-identical text.
 """
@@ -135,8 +136,6 @@ def generate_module(eqs: EquationSet, source: str) -> str:
                 lambda printed: f"_full({printed[0]}, shape)",
             )
         )
-        if key.startswith("extra_"):
-            continue
         partials = [sp.diff(expr, s) for s in deps[key]]
         names = [s.name for s in deps[key]]
         blocks.append(

@@ -9,7 +9,9 @@ respect to U is Σ_m diag(∂R/∂jet_m) D_m[nodes, :] (Newton's matrix; boundar
 Parameters ``p`` are a mapping name -> value. A value is a scalar, or an array over all grid
 nodes (shape ``(grid.size,)``), which is sliced at the nodes evaluated. A scalar extra unknown
 (e.g. nu_F in a bordered system) is passed as a parameter; its column ∂F/∂p is
-`System.param_column`, and the caller borders J with it and its own extra rows, e.g.
+`System.param_column`; an extra row such as a quadrature of an integrand in ``extras`` is
+``w @ op.residual("extra_<name>", U, nodes)`` with gradient ``w @ op.jacobian(...)`` (quadrature
+weights w), and the caller borders J with them, e.g.
 ``scipy.sparse.bmat([[J, col[:, None]], [row[None, :], None]])``.
 """
 

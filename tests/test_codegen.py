@@ -69,7 +69,8 @@ def test_constants_broadcast_to_the_coordinates():
     jet = {n: np.full(7, 0.5) for n in m.JET}
     jac = m.interior_0_jacobian(x, x, jet, {"mu": 1.0, "nu_F": 0.2})
     assert jac["u1_11"].shape == (7,) and np.all(jac["u1_11"] == 1)
-    assert not hasattr(m, "extra_tangential_speed_jacobian")
+    speed = m.extra_tangential_speed_jacobian(x, x, jet, {})
+    assert list(speed) == ["u1", "u2"] and np.allclose(speed["u1"], 0.5 / np.sqrt(0.5))
 
 
 def test_deterministic_in_process_and_across_hash_seeds():
@@ -142,8 +143,6 @@ def test_jacobian_matches_central_differences(case):
     module, x, jet = _sample(case)
     worst = {}
     for key, deps in module.DEPENDS.items():
-        if key.startswith("extra_"):
-            continue
         residual = getattr(module, f"{key}_residual")
         jac = getattr(module, f"{key}_jacobian")(*x, jet, case.params)
         assert list(jac) == list(deps)

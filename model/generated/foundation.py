@@ -10,7 +10,7 @@ import numpy
 NAME = 'foundation'
 SOURCE = 'derivations.foundation.foundation_equations()'
 INPUT_SHA256 = '14e4a440488284a392186499ff3376c95ab2d269ab977d0d39c9c0e762bad90a'
-CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
+CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
 COORDS = ('x1', 'x2', 'x3')
 UNKNOWNS = ('u1', 'u2', 'u3')
 PARAMS = ('lam_bar', 'mu_bar')
@@ -322,6 +322,27 @@ def extra_shear_squared_residual(x1, x2, x3, jet, p):
     return _full(_t0*_t2*u2_3**2 + _t0*u1_3**2 + _t0*u3_1**2 + _t0*u3_2**2/_t2 + _t1*u1_3*u3_1 + _t1*u2_3*u3_2, shape)
 
 
+def extra_shear_squared_jacobian(x1, x2, x3, jet, p):
+    """∂(extra_shear_squared)/∂(jet symbol) for u1_3, u2_3, u3_1, u3_2."""
+    u1_3 = jet["u1_3"]
+    u2_3 = jet["u2_3"]
+    u3_1 = jet["u3_1"]
+    u3_2 = jet["u3_2"]
+    mu_bar = p["mu_bar"]
+    shape = _shape(x1, x2, x3, u1_3, u2_3, u3_1, u3_2, mu_bar)
+    _t0 = 2*mu_bar**2
+    _t1 = _t0*u1_3 + _t0*u3_1
+    _t2 = _t0*u3_2
+    _t3 = x3**2
+    _t4 = _t0*u2_3
+    return {
+        "u1_3": _full(_t1, shape),
+        "u2_3": _full(_t2 + _t3*_t4, shape),
+        "u3_1": _full(_t1, shape),
+        "u3_2": _full(_t2/_t3 + _t4, shape),
+    }
+
+
 def extra_stress_squared_residual(x1, x2, x3, jet, p):
     """extra_stress_squared: lam_bar**2*u1_1**2 + 2*lam_bar**2*u1_1*u2_2 + 2*lam_bar**2*u1_1*u3/x3 + 2*lam_bar**2*u1_1*u3_3 + lam_bar**2*u2_2**2 + 2*lam_bar**2*u2_2*u3/x3 + 2*lam_bar**2*u2_2*u3_3 + lam_bar**2*u3**2/x3**2 + 2*lam_ ..."""
     u1_1 = jet["u1_1"]
@@ -351,3 +372,47 @@ def extra_stress_squared_residual(x1, x2, x3, jet, p):
     _t13 = x3**2
     _t14 = _t13**(-1.0)
     return _full(_t0*_t6 + _t1*_t12 + _t10*u1_3*u3_1 + _t10*u2_3*u3_2 + _t11*_t8 + _t11*_t9 + _t12*_t7 + _t13*_t5*u2_3**2 + _t14*_t3*u3**2 + _t14*_t5*u3_2**2 + _t2*u1_1 + _t2*u2_2 + _t3*_t4 + _t3*u1_1**2 + _t3*u2_2**2 + _t5*_t6 + _t5*u1_3**2 + _t5*u3_1**2 + _t8*u2_2 + _t8*u3_3 + _t9*u3_3, shape)
+
+
+def extra_stress_squared_jacobian(x1, x2, x3, jet, p):
+    """∂(extra_stress_squared)/∂(jet symbol) for u1_1, u1_3, u2_2, u2_3, u3, u3_1, u3_2, u3_3."""
+    u1_1 = jet["u1_1"]
+    u1_3 = jet["u1_3"]
+    u2_2 = jet["u2_2"]
+    u2_3 = jet["u2_3"]
+    u3 = jet["u3"]
+    u3_1 = jet["u3_1"]
+    u3_2 = jet["u3_2"]
+    u3_3 = jet["u3_3"]
+    lam_bar = p["lam_bar"]
+    mu_bar = p["mu_bar"]
+    shape = _shape(x1, x2, x3, u1_1, u1_3, u2_2, u2_3, u3, u3_1, u3_2, u3_3, lam_bar, mu_bar)
+    _t0 = lam_bar*mu_bar
+    _t1 = 4*_t0
+    _t2 = _t1*u3_3
+    _t3 = 2*lam_bar**2
+    _t4 = _t3*u1_1
+    _t5 = _t3*u2_2
+    _t6 = _t3*u3_3
+    _t7 = x3**(-1.0)
+    _t8 = _t3*u3
+    _t9 = _t4 + _t5 + _t6 + _t7*_t8
+    _t10 = _t2 + _t9
+    _t11 = mu_bar**2
+    _t12 = 2*_t11
+    _t13 = _t12*u1_3 + _t12*u3_1
+    _t14 = _t12*u3_2
+    _t15 = x3**2
+    _t16 = _t12*u2_3
+    _t17 = _t15**(-1.0)
+    _t18 = 8*u3_3
+    return {
+        "u1_1": _full(_t10, shape),
+        "u1_3": _full(_t13, shape),
+        "u2_2": _full(_t10, shape),
+        "u2_3": _full(_t14 + _t15*_t16, shape),
+        "u3": _full(_t17*_t8 + _t2*_t7 + _t4*_t7 + _t5*_t7 + _t6*_t7, shape),
+        "u3_1": _full(_t13, shape),
+        "u3_2": _full(_t14*_t17 + _t16, shape),
+        "u3_3": _full(_t0*_t18 + _t1*_t7*u3 + _t1*u1_1 + _t1*u2_2 + _t11*_t18 + _t9, shape),
+    }

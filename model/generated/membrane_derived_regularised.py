@@ -10,7 +10,7 @@ import numpy
 NAME = 'membrane_derived_regularised'
 SOURCE = "derivations.membrane.membrane_equations('derived', regularised=True)"
 INPUT_SHA256 = 'f21dfc96c9a2fc72ba55f9b906ba69a5521e6c94256e0039715a9047be2ea6b2'
-CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
+CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('Lambda', 'V', 'c', 'eps', 'g', 'l', 'mu', 'nu_F', 'r0', 'rho', 'tau0', 'tau_max')
@@ -693,6 +693,70 @@ def extra_f1_residual(x1, x2, jet, p):
     return _full(-nu_F*u1*(-V**2*_t10*_t11 + _t10*g*numpy.cos(x2) + 192*_t17*_t6*_t9*c*(_t15*_t16*_t18 + _t16*_t19) + _t3*_t9*(_t12*_t15*(-_t14 + u2_2) + _t12*_t19))*numpy.select([numpy.greater_equal(_t8, eps),True], [_t8**(-1.0),eps**(-1.0)], default=numpy.nan), shape)
 
 
+def extra_f1_jacobian(x1, x2, jet, p):
+    """∂(extra_f1)/∂(jet symbol) for u1, u1_1, u2, u2_2."""
+    u1 = jet["u1"]
+    u1_1 = jet["u1_1"]
+    u2 = jet["u2"]
+    u2_2 = jet["u2_2"]
+    Lambda = p["Lambda"]
+    V = p["V"]
+    c = p["c"]
+    eps = p["eps"]
+    g = p["g"]
+    l = p["l"]
+    mu = p["mu"]
+    nu_F = p["nu_F"]
+    r0 = p["r0"]
+    rho = p["rho"]
+    shape = _shape(x1, x2, u1, u1_1, u2, u2_2, Lambda, V, c, eps, g, l, mu, nu_F, r0, rho)
+    _t0 = l**(-1.0)
+    _t1 = -_t0*x1 + 1/2
+    _t2 = -_t1
+    _t3 = -16*_t2**4*c + r0
+    _t4 = _t2**3
+    _t5 = _t0*_t4*c
+    _t6 = _t3**(-1.0)
+    _t7 = 64*_t5*_t6
+    _t8 = c**2
+    _t9 = l**(-2.0)
+    _t10 = 4096*_t2**6*_t8*_t9 + 1
+    _t11 = _t10**(-1.0)
+    _t12 = _t1**2
+    _t13 = _t12*_t4*_t8/l**3
+    _t14 = 12288*_t11*_t13
+    _t15 = _t14 - _t7
+    _t16 = _t3**2
+    _t17 = _t16**(-1.0)
+    _t18 = Lambda*_t17
+    _t19 = 1/numpy.sqrt(_t10)
+    _t20 = _t19*_t3
+    _t21 = Lambda*_t11
+    _t22 = 192*_t12*_t9*c
+    _t23 = _t19*_t22
+    _t24 = _t10*u1**2 + _t16*u2**2
+    _t25 = numpy.sqrt(_t24)
+    _t26 = numpy.less_equal(eps, _t25)
+    _t27 = nu_F*numpy.select([_t26,True], [_t25**(-1.0),eps**(-1.0)], default=numpy.nan)
+    _t28 = _t27*u1
+    _t29 = _t19*_t6
+    _t30 = _t7*u1
+    _t31 = 2*mu
+    _t32 = _t17*_t31
+    _t33 = _t14*u1 + u1_1
+    _t34 = -_t30 + _t33 + u2_2
+    _t35 = _t11*_t31
+    _t36 = -V**2*_t29*rho + _t19*g*rho*numpy.cos(x2) + _t20*(_t18*_t34 + _t32*(-_t30 + u2_2)) + _t23*(_t21*_t34 + _t33*_t35)
+    _t37 = _t24**(-3/2)
+    _t38 = _t36*nu_F*u1
+    return {
+        "u1": _full(-_t27*_t36 - _t28*(_t20*(_t15*_t18 - 128*_t5*mu/_t3**3) + _t23*(_t15*_t21 + 24576*_t13*mu/_t10**2)) - _t38*numpy.select([_t26,True], [-_t10*_t37*u1,0], default=numpy.nan), shape),
+        "u1_1": _full(-_t28*(Lambda*_t29 + _t23*(_t21 + _t35)), shape),
+        "u2": _full(-_t38*numpy.select([_t26,True], [-_t16*_t37*u2,0], default=numpy.nan), shape),
+        "u2_2": _full(-_t28*(Lambda*_t22/_t10**(3/2) + _t20*(_t18 + _t32)), shape),
+    }
+
+
 def extra_f2_residual(x1, x2, jet, p):
     """extra_f2: -nu_F*u2*(-V**2*rho/((-16*c*(-1/2 + x1/l)**4 + r0)*sqrt(4096*c**2*(-1/2 + x1/l)**6/l**2 + 1)) + 192*c*(1/2 - x1/l)**2*(Lambda*(12288*c**2*u1*(-1/2 + x1/l)**3*(1/2 - x1/l)**2/(l**3*(4096*c**2*(-1/2 + x ..."""
     u1 = jet["u1"]
@@ -733,6 +797,70 @@ def extra_f2_residual(x1, x2, jet, p):
     return _full(-nu_F*u2*(-V**2*_t10*_t11 + _t10*g*numpy.cos(x2) + 192*_t17*_t6*_t9*c*(_t15*_t16*_t18 + _t16*_t19) + _t3*_t9*(_t12*_t15*(-_t14 + u2_2) + _t12*_t19))*numpy.select([numpy.greater_equal(_t8, eps),True], [_t8**(-1.0),eps**(-1.0)], default=numpy.nan), shape)
 
 
+def extra_f2_jacobian(x1, x2, jet, p):
+    """∂(extra_f2)/∂(jet symbol) for u1, u1_1, u2, u2_2."""
+    u1 = jet["u1"]
+    u1_1 = jet["u1_1"]
+    u2 = jet["u2"]
+    u2_2 = jet["u2_2"]
+    Lambda = p["Lambda"]
+    V = p["V"]
+    c = p["c"]
+    eps = p["eps"]
+    g = p["g"]
+    l = p["l"]
+    mu = p["mu"]
+    nu_F = p["nu_F"]
+    r0 = p["r0"]
+    rho = p["rho"]
+    shape = _shape(x1, x2, u1, u1_1, u2, u2_2, Lambda, V, c, eps, g, l, mu, nu_F, r0, rho)
+    _t0 = l**(-1.0)
+    _t1 = -_t0*x1 + 1/2
+    _t2 = -_t1
+    _t3 = -16*_t2**4*c + r0
+    _t4 = _t2**3
+    _t5 = _t0*_t4*c
+    _t6 = _t3**(-1.0)
+    _t7 = 64*_t5*_t6
+    _t8 = c**2
+    _t9 = l**(-2.0)
+    _t10 = 4096*_t2**6*_t8*_t9 + 1
+    _t11 = _t10**(-1.0)
+    _t12 = _t1**2
+    _t13 = _t12*_t4*_t8/l**3
+    _t14 = 12288*_t11*_t13
+    _t15 = _t14 - _t7
+    _t16 = _t3**2
+    _t17 = _t16**(-1.0)
+    _t18 = Lambda*_t17
+    _t19 = 1/numpy.sqrt(_t10)
+    _t20 = _t19*_t3
+    _t21 = Lambda*_t11
+    _t22 = 192*_t12*_t9*c
+    _t23 = _t19*_t22
+    _t24 = _t10*u1**2 + _t16*u2**2
+    _t25 = numpy.sqrt(_t24)
+    _t26 = numpy.less_equal(eps, _t25)
+    _t27 = nu_F*numpy.select([_t26,True], [_t25**(-1.0),eps**(-1.0)], default=numpy.nan)
+    _t28 = _t27*u2
+    _t29 = _t24**(-3/2)
+    _t30 = _t19*_t6
+    _t31 = _t7*u1
+    _t32 = 2*mu
+    _t33 = _t17*_t32
+    _t34 = _t14*u1 + u1_1
+    _t35 = -_t31 + _t34 + u2_2
+    _t36 = _t11*_t32
+    _t37 = -V**2*_t30*rho + _t19*g*rho*numpy.cos(x2) + _t20*(_t18*_t35 + _t33*(-_t31 + u2_2)) + _t23*(_t21*_t35 + _t34*_t36)
+    _t38 = _t37*nu_F*u2
+    return {
+        "u1": _full(-_t28*(_t20*(_t15*_t18 - 128*_t5*mu/_t3**3) + _t23*(_t15*_t21 + 24576*_t13*mu/_t10**2)) - _t38*numpy.select([_t26,True], [-_t10*_t29*u1,0], default=numpy.nan), shape),
+        "u1_1": _full(-_t28*(Lambda*_t30 + _t23*(_t21 + _t36)), shape),
+        "u2": _full(-_t27*_t37 - _t38*numpy.select([_t26,True], [-_t16*_t29*u2,0], default=numpy.nan), shape),
+        "u2_2": _full(-_t28*(Lambda*_t22/_t10**(3/2) + _t20*(_t18 + _t33)), shape),
+    }
+
+
 def extra_f3_residual(x1, x2, jet, p):
     """extra_f3: -V**2*rho/((-16*c*(-1/2 + x1/l)**4 + r0)*sqrt(4096*c**2*(-1/2 + x1/l)**6/l**2 + 1)) + 192*c*(1/2 - x1/l)**2*(Lambda*(12288*c**2*u1*(-1/2 + x1/l)**3*(1/2 - x1/l)**2/(l**3*(4096*c**2*(-1/2 + x1/l)**6/l* ..."""
     u1 = jet["u1"]
@@ -768,6 +896,46 @@ def extra_f3_residual(x1, x2, jet, p):
     return _full(-V**2*_t7*_t9 + 192*_t1*_t15*_t6*c*(_t13*_t14*_t16 + _t14*_t17) + _t6*_t8*(_t10*_t13*(-_t12 + u2_2) + _t10*_t17) + _t7*g*numpy.cos(x2), shape)
 
 
+def extra_f3_jacobian(x1, x2, jet, p):
+    """∂(extra_f3)/∂(jet symbol) for u1, u1_1, u2_2."""
+    u1 = jet["u1"]
+    u1_1 = jet["u1_1"]
+    u2_2 = jet["u2_2"]
+    Lambda = p["Lambda"]
+    c = p["c"]
+    l = p["l"]
+    mu = p["mu"]
+    r0 = p["r0"]
+    shape = _shape(x1, x2, u1, u1_1, u2_2, Lambda, c, l, mu, r0)
+    _t0 = l**(-1.0)
+    _t1 = -_t0*x1 + 1/2
+    _t2 = -_t1
+    _t3 = -16*_t2**4*c + r0
+    _t4 = _t2**3
+    _t5 = _t0*_t4*c
+    _t6 = _t3**(-1.0)
+    _t7 = c**2
+    _t8 = l**(-2.0)
+    _t9 = 4096*_t2**6*_t7*_t8 + 1
+    _t10 = _t9**(-1.0)
+    _t11 = _t1**2
+    _t12 = _t11*_t4*_t7/l**3
+    _t13 = 12288*_t10*_t12 - 64*_t5*_t6
+    _t14 = _t3**(-2.0)
+    _t15 = Lambda*_t14
+    _t16 = 1/numpy.sqrt(_t9)
+    _t17 = _t16*_t3
+    _t18 = Lambda*_t10
+    _t19 = 192*_t11*_t8*c
+    _t20 = _t16*_t19
+    _t21 = 2*mu
+    return {
+        "u1": _full(_t17*(_t13*_t15 - 128*_t5*mu/_t3**3) + _t20*(24576*_t12*mu/_t9**2 + _t13*_t18), shape),
+        "u1_1": _full(Lambda*_t16*_t6 + _t20*(_t10*_t21 + _t18), shape),
+        "u2_2": _full(Lambda*_t19/_t9**(3/2) + _t17*(_t14*_t21 + _t15), shape),
+    }
+
+
 def extra_nu_F_body_residual(x1, x2, jet, p):
     """extra_nu_F_body: g*rho*(-16*c*(-1/2 + x1/l)**4 + r0)**2*sqrt(4096*c**2*(-1/2 + x1/l)**6/l**2 + 1)*sin(x2)"""
     c = p["c"]
@@ -778,6 +946,13 @@ def extra_nu_F_body_residual(x1, x2, jet, p):
     shape = _shape(x1, x2, c, g, l, r0, rho)
     _t0 = -1/2 + x1/l
     return _full(g*rho*(-16*_t0**4*c + r0)**2*numpy.sqrt(4096*_t0**6*c**2/l**2 + 1)*numpy.sin(x2), shape)
+
+
+def extra_nu_F_body_jacobian(x1, x2, jet, p):
+    """∂(extra_nu_F_body)/∂(jet symbol) for no jet symbol."""
+    shape = _shape(x1, x2)
+    return {
+    }
 
 
 def extra_nu_F_edge_residual(x1, x2, jet, p):
@@ -792,6 +967,13 @@ def extra_nu_F_edge_residual(x1, x2, jet, p):
     _t1 = numpy.sqrt(4096*_t0**6*c**2/l**2 + 1)
     _t2 = -16*_t0**4*c + r0
     return _full(-_t1*_t2*tau0 + _t1*_t2*tau_max, shape)
+
+
+def extra_nu_F_edge_jacobian(x1, x2, jet, p):
+    """∂(extra_nu_F_edge)/∂(jet symbol) for no jet symbol."""
+    shape = _shape(x1, x2)
+    return {
+    }
 
 
 def extra_nu_F_friction_residual(x1, x2, jet, p):
@@ -832,3 +1014,68 @@ def extra_nu_F_friction_residual(x1, x2, jet, p):
     _t19 = 12288*_t14*_t17*_t18*_t4/l**3 + u1_1
     _t20 = Lambda*(-_t15 + _t19 + u2_2)
     return _full(_t3**3*_t7*u2*(-V**2*_t11*_t12 + 192*_t10*_t18*_t5*c*(_t16*_t17*_t19 + _t17*_t20) + _t10*_t3*(_t13*_t16*(-_t15 + u2_2) + _t13*_t20) + _t11*g*numpy.cos(x2))*numpy.select([numpy.greater_equal(_t9, eps),True], [_t9**(-1.0),eps**(-1.0)], default=numpy.nan), shape)
+
+
+def extra_nu_F_friction_jacobian(x1, x2, jet, p):
+    """∂(extra_nu_F_friction)/∂(jet symbol) for u1, u1_1, u2, u2_2."""
+    u1 = jet["u1"]
+    u1_1 = jet["u1_1"]
+    u2 = jet["u2"]
+    u2_2 = jet["u2_2"]
+    Lambda = p["Lambda"]
+    V = p["V"]
+    c = p["c"]
+    eps = p["eps"]
+    g = p["g"]
+    l = p["l"]
+    mu = p["mu"]
+    r0 = p["r0"]
+    rho = p["rho"]
+    shape = _shape(x1, x2, u1, u1_1, u2, u2_2, Lambda, V, c, eps, g, l, mu, r0, rho)
+    _t0 = l**(-1.0)
+    _t1 = -_t0*x1 + 1/2
+    _t2 = -_t1
+    _t3 = -16*_t2**4*c + r0
+    _t4 = _t3**3
+    _t5 = _t2**3
+    _t6 = _t0*_t5*c
+    _t7 = _t3**(-1.0)
+    _t8 = 64*_t6*_t7
+    _t9 = c**2
+    _t10 = l**(-2.0)
+    _t11 = 4096*_t10*_t2**6*_t9 + 1
+    _t12 = _t11**(-1.0)
+    _t13 = _t1**2
+    _t14 = _t13*_t5*_t9/l**3
+    _t15 = 12288*_t12*_t14
+    _t16 = _t15 - _t8
+    _t17 = _t3**2
+    _t18 = _t17**(-1.0)
+    _t19 = Lambda*_t18
+    _t20 = numpy.sqrt(_t11)
+    _t21 = _t20**(-1.0)
+    _t22 = _t21*_t3
+    _t23 = Lambda*_t12
+    _t24 = 192*_t10*_t13*c
+    _t25 = _t21*_t24
+    _t26 = _t11*u1**2 + _t17*u2**2
+    _t27 = numpy.sqrt(_t26)
+    _t28 = numpy.less_equal(eps, _t27)
+    _t29 = _t20*_t4*numpy.select([_t28,True], [_t27**(-1.0),eps**(-1.0)], default=numpy.nan)
+    _t30 = _t29*u2
+    _t31 = _t26**(-3/2)
+    _t32 = _t21*_t7
+    _t33 = _t8*u1
+    _t34 = 2*mu
+    _t35 = _t18*_t34
+    _t36 = _t15*u1 + u1_1
+    _t37 = -_t33 + _t36 + u2_2
+    _t38 = _t12*_t34
+    _t39 = -V**2*_t32*rho + _t21*g*rho*numpy.cos(x2) + _t22*(_t19*_t37 + _t35*(-_t33 + u2_2)) + _t25*(_t23*_t37 + _t36*_t38)
+    _t40 = _t20*_t39*_t4*u2
+    return {
+        "u1": _full(_t30*(_t22*(_t16*_t19 - 128*_t6*mu/_t4) + _t25*(_t16*_t23 + 24576*_t14*mu/_t11**2)) + _t40*numpy.select([_t28,True], [-_t11*_t31*u1,0], default=numpy.nan), shape),
+        "u1_1": _full(_t30*(Lambda*_t32 + _t25*(_t23 + _t38)), shape),
+        "u2": _full(_t29*_t39 + _t40*numpy.select([_t28,True], [-_t17*_t31*u2,0], default=numpy.nan), shape),
+        "u2_2": _full(_t30*(Lambda*_t24/_t11**(3/2) + _t22*(_t19 + _t35)), shape),
+    }

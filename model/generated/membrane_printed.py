@@ -10,7 +10,7 @@ import numpy
 NAME = 'membrane_printed'
 SOURCE = "derivations.membrane.membrane_equations('printed')"
 INPUT_SHA256 = 'd73c9499df026f46052c7d7b4446da6b074b3411736dadc4e09fb799c9b04d99'
-CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
+CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('Lambda', 'V', 'c', 'g', 'l', 'mu', 'nu_F', 'r0', 'rho', 'tau0', 'tau_max')
@@ -546,6 +546,59 @@ def extra_f1_residual(x1, x2, jet, p):
     return _full(-nu_F*u1*(-V**2*_t9*rho + 192*_t10*_t5*c*(Lambda*_t12 + _t13*_t14)/_t6**(3/2) + _t7*g*rho*numpy.cos(x2) + _t9*(Lambda*_t14 + _t12*_t13))/numpy.sqrt(_t3**2*u2**2 + _t6*u1**2), shape)
 
 
+def extra_f1_jacobian(x1, x2, jet, p):
+    """∂(extra_f1)/∂(jet symbol) for u1, u1_1, u2, u2_2."""
+    u1 = jet["u1"]
+    u1_1 = jet["u1_1"]
+    u2 = jet["u2"]
+    u2_2 = jet["u2_2"]
+    Lambda = p["Lambda"]
+    V = p["V"]
+    c = p["c"]
+    g = p["g"]
+    l = p["l"]
+    mu = p["mu"]
+    nu_F = p["nu_F"]
+    r0 = p["r0"]
+    rho = p["rho"]
+    shape = _shape(x1, x2, u1, u1_1, u2, u2_2, Lambda, V, c, g, l, mu, nu_F, r0, rho)
+    _t0 = l**(-1.0)
+    _t1 = -_t0*x1 + 1/2
+    _t2 = -_t1
+    _t3 = _t2**3
+    _t4 = -16*_t2**4*c + r0
+    _t5 = _t4**(-1.0)
+    _t6 = 64*_t0*_t5*c
+    _t7 = _t3*_t6
+    _t8 = c**2
+    _t9 = l**(-3.0)
+    _t10 = Lambda + 2*mu
+    _t11 = _t1**2
+    _t12 = l**(-2.0)
+    _t13 = 4096*_t12*_t2**6*_t8 + 1
+    _t14 = _t13**(-1.0)
+    _t15 = 192*_t11*_t12*c/_t13**(3/2)
+    _t16 = 12288*_t11*_t14*_t8*_t9
+    _t17 = 1/numpy.sqrt(_t13)
+    _t18 = _t17*_t5
+    _t19 = _t4**2
+    _t20 = u1**2
+    _t21 = _t13*_t20 + _t19*u2**2
+    _t22 = nu_F/numpy.sqrt(_t21)
+    _t23 = _t22*u1
+    _t24 = _t3*u1
+    _t25 = -_t24*_t6 + u2_2
+    _t26 = _t16*_t24 + u1_1
+    _t27 = -V**2*_t18*rho + _t15*(Lambda*_t25 + _t10*_t26) + _t17*g*rho*numpy.cos(x2) + _t18*(Lambda*_t26 + _t10*_t25)
+    _t28 = _t21**(-3/2)
+    return {
+        "u1": _full(_t13*_t20*_t27*_t28*nu_F - _t22*_t27 - _t23*(_t15*(-Lambda*_t7 + 12288*_t10*_t11*_t14*_t3*_t8*_t9) + _t18*(Lambda*_t16*_t3 - _t10*_t7)), shape),
+        "u1_1": _full(-_t23*(Lambda*_t18 + _t10*_t15), shape),
+        "u2": _full(_t19*_t27*_t28*nu_F*u1*u2, shape),
+        "u2_2": _full(-_t23*(Lambda*_t15 + _t10*_t18), shape),
+    }
+
+
 def extra_f2_residual(x1, x2, jet, p):
     """extra_f2: -nu_F*u2*(-V**2*rho/((-16*c*(-1/2 + x1/l)**4 + r0)*sqrt(4096*c**2*(-1/2 + x1/l)**6/l**2 + 1)) + 192*c*(1/2 - x1/l)**2*(Lambda*(-64*c*u1*(-1/2 + x1/l)**3/(l*(-16*c*(-1/2 + x1/l)**4 + r0)) + u2_2) + (La ..."""
     u1 = jet["u1"]
@@ -580,6 +633,59 @@ def extra_f2_residual(x1, x2, jet, p):
     return _full(-nu_F*u2*(-V**2*_t9*rho + 192*_t10*_t5*c*(Lambda*_t12 + _t13*_t14)/_t6**(3/2) + _t7*g*rho*numpy.cos(x2) + _t9*(Lambda*_t14 + _t12*_t13))/numpy.sqrt(_t3**2*u2**2 + _t6*u1**2), shape)
 
 
+def extra_f2_jacobian(x1, x2, jet, p):
+    """∂(extra_f2)/∂(jet symbol) for u1, u1_1, u2, u2_2."""
+    u1 = jet["u1"]
+    u1_1 = jet["u1_1"]
+    u2 = jet["u2"]
+    u2_2 = jet["u2_2"]
+    Lambda = p["Lambda"]
+    V = p["V"]
+    c = p["c"]
+    g = p["g"]
+    l = p["l"]
+    mu = p["mu"]
+    nu_F = p["nu_F"]
+    r0 = p["r0"]
+    rho = p["rho"]
+    shape = _shape(x1, x2, u1, u1_1, u2, u2_2, Lambda, V, c, g, l, mu, nu_F, r0, rho)
+    _t0 = l**(-1.0)
+    _t1 = -_t0*x1 + 1/2
+    _t2 = -_t1
+    _t3 = -16*_t2**4*c + r0
+    _t4 = _t3**(-1.0)
+    _t5 = _t2**3
+    _t6 = 64*_t0*_t4*_t5
+    _t7 = _t6*c
+    _t8 = c**2
+    _t9 = l**(-3.0)
+    _t10 = Lambda + 2*mu
+    _t11 = _t1**2
+    _t12 = l**(-2.0)
+    _t13 = 4096*_t12*_t2**6*_t8 + 1
+    _t14 = _t13**(-1.0)
+    _t15 = 192*_t11*_t12/_t13**(3/2)
+    _t16 = _t15*c
+    _t17 = _t10*c
+    _t18 = 12288*_t11*_t14*_t5*_t8*_t9
+    _t19 = 1/numpy.sqrt(_t13)
+    _t20 = _t19*_t4
+    _t21 = _t3**2*u2**2
+    _t22 = _t13*u1**2 + _t21
+    _t23 = nu_F/numpy.sqrt(_t22)
+    _t24 = _t23*u2
+    _t25 = -_t7*u1 + u2_2
+    _t26 = _t18*u1 + u1_1
+    _t27 = -V**2*_t20*rho + _t16*(Lambda*_t25 + _t10*_t26) + _t19*g*rho*numpy.cos(x2) + _t20*(Lambda*_t26 + _t10*_t25)
+    _t28 = _t27*nu_F/_t22**(3/2)
+    return {
+        "u1": _full(_t13*_t28*u1*u2 - _t24*(_t16*(-Lambda*_t7 + 12288*_t10*_t11*_t14*_t5*_t8*_t9) + _t20*(Lambda*_t18 - _t17*_t6)), shape),
+        "u1_1": _full(-_t24*(Lambda*_t20 + _t15*_t17), shape),
+        "u2": _full(_t21*_t28 - _t23*_t27, shape),
+        "u2_2": _full(-_t24*(Lambda*_t16 + _t10*_t20), shape),
+    }
+
+
 def extra_f3_residual(x1, x2, jet, p):
     """extra_f3: -V**2*rho/((-16*c*(-1/2 + x1/l)**4 + r0)*sqrt(4096*c**2*(-1/2 + x1/l)**6/l**2 + 1)) + 192*c*(1/2 - x1/l)**2*(Lambda*(-64*c*u1*(-1/2 + x1/l)**3/(l*(-16*c*(-1/2 + x1/l)**4 + r0)) + u2_2) + (Lambda + 2*m ..."""
     u1 = jet["u1"]
@@ -611,6 +717,41 @@ def extra_f3_residual(x1, x2, jet, p):
     return _full(-V**2*_t8*rho + 192*_t1*_t9*c*(Lambda*_t11 + _t12*_t13)/_t5**(3/2) + _t6*g*rho*numpy.cos(x2) + _t8*(Lambda*_t13 + _t11*_t12), shape)
 
 
+def extra_f3_jacobian(x1, x2, jet, p):
+    """∂(extra_f3)/∂(jet symbol) for u1, u1_1, u2_2."""
+    u1 = jet["u1"]
+    u1_1 = jet["u1_1"]
+    u2_2 = jet["u2_2"]
+    Lambda = p["Lambda"]
+    c = p["c"]
+    l = p["l"]
+    mu = p["mu"]
+    r0 = p["r0"]
+    shape = _shape(x1, x2, u1, u1_1, u2_2, Lambda, c, l, mu, r0)
+    _t0 = l**(-1.0)
+    _t1 = -_t0*x1 + 1/2
+    _t2 = -_t1
+    _t3 = (-16*_t2**4*c + r0)**(-1.0)
+    _t4 = _t2**3
+    _t5 = 64*_t0*_t3*_t4
+    _t6 = Lambda*c
+    _t7 = c**2
+    _t8 = l**(-3.0)
+    _t9 = Lambda + 2*mu
+    _t10 = _t1**2
+    _t11 = l**(-2.0)
+    _t12 = 4096*_t11*_t2**6*_t7 + 1
+    _t13 = _t12**(-1.0)
+    _t14 = 192*_t10*_t11/_t12**(3/2)
+    _t15 = _t9*c
+    _t16 = _t3/numpy.sqrt(_t12)
+    return {
+        "u1": _full(_t14*c*(12288*_t10*_t13*_t4*_t7*_t8*_t9 - _t5*_t6) + _t16*(12288*Lambda*_t10*_t13*_t4*_t7*_t8 - _t15*_t5), shape),
+        "u1_1": _full(Lambda*_t16 + _t14*_t15, shape),
+        "u2_2": _full(_t14*_t6 + _t16*_t9, shape),
+    }
+
+
 def extra_nu_F_body_residual(x1, x2, jet, p):
     """extra_nu_F_body: rho*(-16*c*(-1/2 + x1/l)**4 + r0)*sqrt(4096*c**2*(-1/2 + x1/l)**6/l**2 + 1)*(-64*V**2*c*(-1/2 + x1/l)**3/(l*(-16*c*(-1/2 + x1/l)**4 + r0)*sqrt(4096*c**2*(-1/2 + x1/l)**6/l**2 + 1)) + g*(64*c*(-1/2 + x ..."""
     V = p["V"]
@@ -628,6 +769,13 @@ def extra_nu_F_body_residual(x1, x2, jet, p):
     return _full(_t2*_t3*rho*(-V**2*_t4/_t2 + g*(_t4*numpy.cos(x2) + numpy.sin(x2))), shape)
 
 
+def extra_nu_F_body_jacobian(x1, x2, jet, p):
+    """∂(extra_nu_F_body)/∂(jet symbol) for no jet symbol."""
+    shape = _shape(x1, x2)
+    return {
+    }
+
+
 def extra_nu_F_edge_residual(x1, x2, jet, p):
     """extra_nu_F_edge: (-tau0 + tau_max)*(-16*c*(-1/2 + x1/l)**4 + r0)*sqrt(4096*c**2*(-1/2 + x1/l)**6/l**2 + 1)"""
     c = p["c"]
@@ -638,6 +786,13 @@ def extra_nu_F_edge_residual(x1, x2, jet, p):
     shape = _shape(x1, x2, c, l, r0, tau0, tau_max)
     _t0 = -1/2 + x1/l
     return _full((-tau0 + tau_max)*(-16*_t0**4*c + r0)*numpy.sqrt(4096*_t0**6*c**2/l**2 + 1), shape)
+
+
+def extra_nu_F_edge_jacobian(x1, x2, jet, p):
+    """∂(extra_nu_F_edge)/∂(jet symbol) for no jet symbol."""
+    shape = _shape(x1, x2)
+    return {
+    }
 
 
 def extra_nu_F_friction_residual(x1, x2, jet, p):
@@ -671,3 +826,41 @@ def extra_nu_F_friction_residual(x1, x2, jet, p):
     _t14 = Lambda + 2*mu
     _t15 = 12288*_t11*_t12*_t4/(_t6*l**3) + u1_1
     return _full(numpy.sqrt(2)*_t3*_t7*(-V**2*_t10*rho + _t10*(Lambda*_t15 + _t13*_t14) + 192*_t11*_t5*c*(Lambda*_t13 + _t14*_t15)/_t6**(3/2) + _t8*g*rho*numpy.cos(x2)), shape)
+
+
+def extra_nu_F_friction_jacobian(x1, x2, jet, p):
+    """∂(extra_nu_F_friction)/∂(jet symbol) for u1, u1_1, u2_2."""
+    u1 = jet["u1"]
+    u1_1 = jet["u1_1"]
+    u2_2 = jet["u2_2"]
+    Lambda = p["Lambda"]
+    c = p["c"]
+    l = p["l"]
+    mu = p["mu"]
+    r0 = p["r0"]
+    shape = _shape(x1, x2, u1, u1_1, u2_2, Lambda, c, l, mu, r0)
+    _t0 = l**(-1.0)
+    _t1 = -_t0*x1 + 1/2
+    _t2 = -_t1
+    _t3 = -16*_t2**4*c + r0
+    _t4 = _t3**(-1.0)
+    _t5 = _t2**3
+    _t6 = 64*_t0*_t4*_t5
+    _t7 = Lambda*c
+    _t8 = c**2
+    _t9 = l**(-3.0)
+    _t10 = Lambda + 2*mu
+    _t11 = _t1**2
+    _t12 = l**(-2.0)
+    _t13 = 4096*_t12*_t2**6*_t8 + 1
+    _t14 = _t13**(-1.0)
+    _t15 = 192*_t11*_t12/_t13**(3/2)
+    _t16 = _t10*c
+    _t17 = numpy.sqrt(_t13)
+    _t18 = _t4/_t17
+    _t19 = numpy.sqrt(2)*_t17*_t3
+    return {
+        "u1": _full(_t19*(_t15*c*(12288*_t10*_t11*_t14*_t5*_t8*_t9 - _t6*_t7) + _t18*(12288*Lambda*_t11*_t14*_t5*_t8*_t9 - _t16*_t6)), shape),
+        "u1_1": _full(_t19*(Lambda*_t18 + _t15*_t16), shape),
+        "u2_2": _full(_t19*(_t10*_t18 + _t15*_t7), shape),
+    }

@@ -10,7 +10,7 @@ import numpy
 NAME = 'shell_bonded_derived'
 SOURCE = "derivations.shell.shell_equations('bonded', 'derived')"
 INPUT_SHA256 = '7aaa498be9dfe3a22ed92a4bb269a84854e9f0178f842724c7d9c47e6cb0451d'
-CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
+CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
 COORDS = ('x1', 'x2', 'x3')
 UNKNOWNS = ('u1', 'u2', 'u3')
 PARAMS = ('Lambda', 'a', 'h', 'lam_bar', 'mu', 'mu_bar', 'nu_F', 'tau0', 'tau_max')
@@ -354,3 +354,20 @@ def extra_friction_indicator_residual(x1, x2, x3, jet, p):
     nu_F = p["nu_F"]
     shape = _shape(x1, x2, x3, u1, u2, u3, a, nu_F)
     return _full(2*nu_F*u3 + numpy.sqrt(a**2*u2**2 + u1**2), shape)
+
+
+def extra_friction_indicator_jacobian(x1, x2, x3, jet, p):
+    """∂(extra_friction_indicator)/∂(jet symbol) for u1, u2, u3."""
+    u1 = jet["u1"]
+    u2 = jet["u2"]
+    u3 = jet["u3"]
+    a = p["a"]
+    nu_F = p["nu_F"]
+    shape = _shape(x1, x2, x3, u1, u2, u3, a, nu_F)
+    _t0 = a**2
+    _t1 = 1/numpy.sqrt(_t0*u2**2 + u1**2)
+    return {
+        "u1": _full(_t1*u1, shape),
+        "u2": _full(_t0*_t1*u2, shape),
+        "u3": _full(2*nu_F, shape),
+    }

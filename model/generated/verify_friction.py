@@ -10,7 +10,7 @@ import numpy
 NAME = 'verify_friction'
 SOURCE = 'derivations.generate.verify_friction()'
 INPUT_SHA256 = '779f151915f3b895ae5b95b6d936561c13670769a5d5a9acac65135b44f086c2'
-CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
+CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('mu', 'nu_F')
@@ -280,3 +280,15 @@ def extra_tangential_speed_residual(x1, x2, jet, p):
     u2 = jet["u2"]
     shape = _shape(x1, x2, u1, u2)
     return _full(numpy.sqrt(u1**2 + u2**2), shape)
+
+
+def extra_tangential_speed_jacobian(x1, x2, jet, p):
+    """∂(extra_tangential_speed)/∂(jet symbol) for u1, u2."""
+    u1 = jet["u1"]
+    u2 = jet["u2"]
+    shape = _shape(x1, x2, u1, u2)
+    _t0 = 1/numpy.sqrt(u1**2 + u2**2)
+    return {
+        "u1": _full(_t0*u1, shape),
+        "u2": _full(_t0*u2, shape),
+    }

@@ -10,7 +10,7 @@ import numpy
 NAME = 'verify_navier_polar'
 SOURCE = 'derivations.generate.verify_navier_polar()'
 INPUT_SHA256 = 'eb8689136475a4575d913b39a11dd687ac5f4599afac1d05c5f3a7b265179e95'
-CODEGEN_SHA256 = 'ace181acf590925147c93322e10abc03ae804778d52ba5d348dddf8140408494'
+CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('lam', 'mu')
