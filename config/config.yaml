@@ -22,9 +22,9 @@ membrane:
   numerics:
     variant: derived      # derived | printed (the component forms and (10) as printed)
     friction: law8        # law8 (direction of the displacement, (8)) | kinetic (against v)
-    gauge: t0_max         # t0_max | t0_mean | t0_centre | t0_corner: which u2 on dw_T0 is fixed
+    gauge: t0_corner      # t0_corner | t0_max | t0_mean | t0_centre: which u2 on dw_T0 is fixed
     gauge_offset: 0.0     # the value it is fixed to (the paper enforces u2|dw_T0 <= 0)
-    eps: 1.0e-9           # regularisation (6)-(7); nu_F independent of it below ~1e-6
+    eps: 1.0e-6           # regularisation (6)-(7) (|u| ~ 1e-3); see the eps study in the notebook
     balance: equations    # equations (balance row + slack) | none (discrete compatibility)
     symmetric: true       # solve on x1 in (0, l/2) with symmetry rows on x1 = l/2
     grids: [[9, 13], [17, 25], [33, 49]]   # (n1, n2) sequence, spacing halved; the last is

@@ -9,9 +9,11 @@ Rows (all from the generated module of `derivations.membrane`, see `equations_mo
   regularised by (6)–(7) with ε; the x²-equation carries + λ (a uniform slack);
 - x² = −π/2, 0 (corners included): zero shear and the traction τ^2_2 = τ0, τ_max;
   x¹ = 0, l: zero shear and τ^1_1 = 0 (Section 2.3's boundary conditions);
-- the gauge: the rigid rotation u² → u² + const is fixed by `gauge`: the maximum (default;
-  the paper enforces u²|∂ω_T0 ≤ 0, and this is the tightest rotation that satisfies it),
-  mean, centre or corner value of u² on ∂ω_T0 equals `gauge_offset`;
+- the gauge: the rigid rotation u² → u² + const is fixed by `gauge`: the corner value
+  (default; for c ≥ 0 the corners carry the largest u² on ∂ω_T0, so this is the tightest
+  rotation with the paper's u²|∂ω_T0 ≤ 0), the maximum (active set over the T0 nodes; can
+  stall in the kink of law (8)), the mean or the centre value of u² on ∂ω_T0 equals
+  `gauge_offset`;
 - the global balance (moment about the axis, compatibility (5) with the rotation field) that
   fixes ν_F; λ absorbs the O(h²) mismatch between the discrete equations and the quadrature
   of the balance (λ → 0 under refinement when the balance is the one the equations imply).
@@ -109,9 +111,9 @@ class Numerics:
     n2: int = 25  # nodes along x² ∈ (−π/2, 0)
     variant: str = "derived"
     friction: str = "law8"
-    gauge: str = "t0_max"
+    gauge: str = "t0_corner"
     gauge_offset: float = 0.0
-    eps: float = 1e-9
+    eps: float = 1e-6
     balance: str = "equations"
     symmetric: bool = True
     newton_tol: float = 1e-11  # on |Δν_F| and on max|ΔU| / max|U|
@@ -427,6 +429,18 @@ class MembraneProblem:
         raise NewtonError(f"gauge t0_max: active set not settled in {max_active_set} solves",
                           sol.history)
 
+    def _damped(self, X, dX, norm, halvings=8):
+        """X + t dX with the first t = 1, 1/2, 1/4, ... that lowers max|F| (t = 1 when none
+        does: the full step is taken, and the divergence check decides)."""
+        t = 1.0
+        for _ in range(halvings):
+            trial = X + t * dX
+            F = self.full_residual(trial)
+            if np.all(np.isfinite(F)) and np.max(np.abs(F)) < norm:
+                return trial
+            t /= 2
+        return X + dX
+
     def _newton(self, X) -> Solution:
         n = self.op.size
         history, nus = [], []
@@ -439,7 +453,7 @@ class MembraneProblem:
             if len(history) > 3 and history[-1] > 1e6 * min(history):
                 raise NewtonError("Newton diverged", history)
             dX = spla.spsolve(self.full_jacobian(X), -F)
-            X = X + dX
+            X = self._damped(X, dX, history[-1])
             dU = np.max(np.abs(dX[:n])) / max(np.max(np.abs(X[:n])), 1e-300)
             if abs(dX[n]) < self.num.newton_tol and dU < self.num.newton_tol:
                 F = self.full_residual(X)
@@ -456,10 +470,15 @@ class MembraneProblem:
 
 
 def solve(scene: Scene, numerics: Numerics, initial: Solution | None = None) -> Solution:
-    """Solve one scene; ``initial`` (any grid) seeds Newton by interpolation."""
+    """Solve one scene; ``initial`` (any grid) seeds Newton by interpolation (and, should
+    that fail, Newton restarts from `MembraneProblem.initial_guess`)."""
     problem = MembraneProblem(scene, numerics)
-    X0 = problem.interpolate_from(initial) if initial is not None else None
-    return problem.solve(X0)
+    if initial is None:
+        return problem.solve()
+    try:
+        return problem.solve(problem.interpolate_from(initial))
+    except NewtonError:  # the interpolated guess can sit in a kink of law (8); start afresh
+        return MembraneProblem(scene, numerics).solve()
 
 
 def refine(numerics: Numerics, factor: int = 2) -> Numerics:

@@ -2,7 +2,8 @@
 `membrane` block of the configuration. Every ν_F is the value on the finest grid of the
 sequence ``numerics.grids`` (each solve seeded by the previous grid's solution), with the
 Richardson error estimate |ν_h − ν_2h| / (2^p − 1), p the order observed on the last three
-grids (clipped to [0.5, 4]; p = 2 assumed when only two grids are given).
+grids (clipped to [0.5, 4]; p = 2 assumed when only two grids are given; when the differences
+change sign, the largest difference, with order reported as 0).
 """
 
 from __future__ import annotations
@@ -48,8 +49,12 @@ def numerics_from(cfg: dict, **overrides) -> tuple[Numerics, list]:
 
 
 def richardson(values) -> tuple[float, float]:
-    """(error of the last value, observed order) from values on grids of halving spacing."""
+    """(error of the last value, observed order) from values on grids of halving spacing.
+    When the last two differences change sign (not in the asymptotic range) the error is
+    the largest difference and the order is reported as 0."""
     d = np.diff(np.asarray(values, dtype=float))
+    if len(d) >= 2 and d[-1] * d[-2] < 0:
+        return float(np.max(np.abs(d))), 0.0
     if len(d) >= 2 and d[-1] != 0 and d[-2] != 0:
         p = math.log2(abs(d[-2] / d[-1]))
         p = min(max(p, P_MIN), P_MAX)

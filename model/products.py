@@ -32,6 +32,12 @@ PRODUCTS = {
     for p in (
         Product("table1", "model.experiment:table1", ("experiment",)),
         Product("figure3", "model.experiment:figure3_data", ("experiment",)),
+        Product("figure4", "model.membrane_products:figure4", ("membrane",)),
+        Product("figure5", "model.membrane_products:figure5", ("membrane",)),
+        Product("figure6", "model.membrane_products:figure6", ("membrane",)),
+        Product("figure7", "model.membrane_products:figure7", ("membrane",)),
+        Product("values", "model.membrane_products:values", ("membrane",)),
+        Product("sensitivity", "model.membrane_products:sensitivity", ("membrane",)),
     )
 }
 

@@ -1,0 +1,36 @@
+"""Figure 4 (Section 2.3): ν_F against τ_max (c = 0) from results/figure4.csv, with the
+capstan value (1) and the c = 0 belt equation (weight and centripetal term).
+
+    python -m figures.figure4 results/figure4.csv results/figure4.png results/figure4.pdf
+"""
+
+import sys
+
+import pandas as pd
+
+from figures.style import plt, save
+
+
+def draw(data: pd.DataFrame):
+    fig, ax = plt.subplots(figsize=(6, 4.2), layout="constrained")
+    ax.errorbar(data["tau_max"], data["nu_F"], yerr=data["nu_F_error"], fmt="o-", ms=4,
+                capsize=2, label=r"2-D membrane model, $\nu_F$ (bar: Richardson error)")
+    ax.plot(data["tau_max"], data["nu_F_capstan"], "--", color="C3",
+            label=r"capstan (1): $\ln(\tau_{\max}/\tau_0)/(\pi/2)$")
+    ax.plot(data["tau_max"], data["nu_F_belt"], ":", color="k", lw=2,
+            label=r"belt equation ($c = 0$, weight, $\varrho V^2$)")
+    ax.set_xlabel(r"applied tension $\tau_{\max}$ ($\tau_0 = 1$)")
+    ax.set_ylabel(r"coefficient of friction $\nu_F$")
+    ax.set_title(r"Figure 4: $c = 0$, $E = 10^3$, $\nu = 1/4$, $V = 0.01$, $\varrho = 0.01$")
+    ax.legend(loc="upper left")
+    return fig
+
+
+def main(argv: list[str]) -> int:
+    source, *targets = argv
+    save(draw(pd.read_csv(source)), *targets)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,29 @@
+"""Figure 6 (Section 2.3): ν_F against the curvature parameter
+c ∈ {0, …, 9/40}
+(barrel shapes, K ≥ 0) for τ_max ∈ {1.5, 1.75, 2}, from results/figure6.csv.
+
+    python -m figures.figure6 results/figure6.csv results/figure6.png results/figure6.pdf
+"""
+
+import sys
+
+import pandas as pd
+
+from figures.figure5 import draw_by_tau
+from figures.style import save
+
+
+def draw(data: pd.DataFrame):
+    xlabel = r"curvature parameter $c$ ($\varphi = r_0 - 16c(x^1/l - 1/2)^4$)"
+    title = r"Figure 6: $c \geq 0$ (barrel, $K \geq 0$), $\varrho = 0.01$"
+    return draw_by_tau(data, "c", xlabel, title)
+
+
+def main(argv: list[str]) -> int:
+    source, *targets = argv
+    save(draw(pd.read_csv(source)), *targets)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

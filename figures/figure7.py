@@ -1,0 +1,29 @@
+"""Figure 7 (Section 2.3): ν_F against the curvature parameter
+c ∈ {−4/40, …, 9/40}
+(saddle c < 0, barrel c > 0) for τ_max ∈ {1.5, 1.75, 2}, from results/figure7.csv.
+
+    python -m figures.figure7 results/figure7.csv results/figure7.png results/figure7.pdf
+"""
+
+import sys
+
+import pandas as pd
+
+from figures.figure5 import draw_by_tau
+from figures.style import save
+
+
+def draw(data: pd.DataFrame):
+    xlabel = r"curvature parameter $c$ ($\varphi = r_0 - 16c(x^1/l - 1/2)^4$)"
+    title = r"Figure 7: saddle ($c < 0$) and barrel ($c > 0$), $\varrho = 0.01$"
+    return draw_by_tau(data, "c", xlabel, title)
+
+
+def main(argv: list[str]) -> int:
+    source, *targets = argv
+    save(draw(pd.read_csv(source)), *targets)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,38 @@
+"""Sensitivity study (Section 2.3): ν_F at the baseline with Poisson's ratio ν, Young's
+modulus E or the speed V varied one at a time, from results/sensitivity.csv.
+
+    python -m figures.sensitivity results/sensitivity.csv results/sensitivity.png OUT.pdf
+"""
+
+import sys
+
+import pandas as pd
+
+from figures.style import plt, save
+
+LABELS = {"nu": r"Poisson's ratio $\nu$", "E": r"Young's modulus $E$", "V": r"speed $V$"}
+
+
+def draw(data: pd.DataFrame):
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), layout="constrained", sharey=True)
+    for ax, (name, label) in zip(axes, LABELS.items(), strict=True):
+        part = data[data["parameter"] == name]
+        ax.errorbar(part["value"], part["nu_F"], yerr=part["nu_F_error"], fmt="o-", ms=4,
+                    capsize=2, label=r"$\nu_F$ (bar: Richardson error)")
+        ax.set_xlabel(label)
+        if name == "E":
+            ax.set_xscale("log")
+        ax.legend(loc="best")
+    axes[0].set_ylabel(r"coefficient of friction $\nu_F$")
+    fig.suptitle(r"Sensitivity at the baseline ($\tau_{\max} = 3/2$, $c = 0$, $\varrho = 0.01$)")
+    return fig
+
+
+def main(argv: list[str]) -> int:
+    source, *targets = argv
+    save(draw(pd.read_csv(source)), *targets)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

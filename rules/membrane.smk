@@ -1,0 +1,70 @@
+# Section 2.3: the membrane on a rigid surface of revolution, Figures 4-7, the quoted values
+# and the sensitivity study (engineer M). One data rule and one drawing rule per product,
+# through the wildcard {name}.
+
+MEMBRANE_PRODUCTS = ["figure4", "figure5", "figure6", "figure7", "values", "sensitivity"]
+MEMBRANE_FIGURES = ["figure4", "figure5", "figure6", "figure7", "sensitivity"]
+MEMBRANE_CODE = [
+    "model/__main__.py",
+    "model/cli.py",
+    "model/products.py",
+    "model/validation.py",
+    "model/fd.py",
+    "model/operator.py",
+    "model/belt.py",
+    "model/membrane.py",
+    "model/membrane_products.py",
+    "derivations/belt.py",
+    "derivations/jet.py",
+    "derivations/codegen.py",
+    "derivations/surface.py",
+    "derivations/membrane.py",
+    "derivations/membrane_kinetic.py",
+    "model/generated/membrane_derived_regularised.py",
+    "model/generated/membrane_printed_regularised.py",
+]
+
+
+rule membrane_data:
+    input:
+        code=MEMBRANE_CODE,
+    params:
+        cfg=section_json("membrane"),
+    output:
+        "results/{name}.csv",
+    wildcard_constraints:
+        name="|".join(MEMBRANE_PRODUCTS),
+    log:
+        "logs/{name}.log",
+    conda:
+        "../envs/paper.yaml"
+    threads: 1
+    resources:
+        mem_mb=2000,
+    shell:
+        "python -m model run {wildcards.name} --config-json '{params.cfg}' --out {output} "
+        "2> {log}"
+
+
+rule membrane_figure:
+    input:
+        data="results/{name}.csv",
+        code=["figures/{name}.py", "figures/figure5.py", "figures/style.py"],
+    output:
+        png="results/{name}.png",
+        pdf="results/{name}.pdf",
+    wildcard_constraints:
+        name="|".join(MEMBRANE_FIGURES),
+    log:
+        "logs/{name}_figure.log",
+    conda:
+        "../envs/paper.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+    shell:
+        "python -m figures.{wildcards.name} {input.data} {output.png} {output.pdf} 2> {log}"
+
+
+PAPER_OUTPUTS += [f"results/{n}.csv" for n in MEMBRANE_PRODUCTS]
+PAPER_OUTPUTS += [f"results/{n}.{ext}" for n in MEMBRANE_FIGURES for ext in ("png", "pdf")]
