@@ -160,6 +160,9 @@ for _variant in ("derived", "printed"):
     TARGETS[f"membrane_{_variant}_regularised"] = _paper(
         "membrane", "membrane_equations", _variant, regularised=True
     )
+    TARGETS[f"membrane_{_variant}_kinetic"] = _paper(
+        "membrane_kinetic", "kinetic_equations", _variant
+    )
 TARGETS["foundation"] = _paper("foundation", "foundation_equations")
 for _case in ("bonded", "limiting"):
     for _variant in ("derived", "printed"):

@@ -151,6 +151,18 @@ for _variant in ("derived", "printed"):
             extras=("f3",),
         )
     )
+    CASES.append(
+        Case(
+            f"membrane_{_variant}_kinetic",
+            (0.0, -np.pi / 2),
+            (MEMBRANE_PARAMS["l"], 0.0),
+            (16, 16),
+            _membrane_fields,
+            MEMBRANE_PARAMS,
+            MEMBRANE_FACES,
+            extras=("nu_F_friction",),
+        )
+    )
     # both branches of the regularisation: |u| > eps everywhere, and |u| < eps everywhere
     for eps, label in ((0.05, "slip"), (50.0, "eps")):
         CASES.append(
