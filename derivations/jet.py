@@ -75,6 +75,10 @@ class EquationSet:
                     "coordinates, parameters nor jet symbols (add them to params)"
                 )
 
+    def __reduce__(self):  # picklable (the mapping proxies are not)
+        fields = (self.name, self.coords, self.unknowns, self.params, self.interior)
+        return (EquationSet, (*fields, dict(self.boundaries), dict(self.extras)))
+
     def residuals(self) -> dict:
         """All named expressions: ``interior_<i>``, ``<boundary>_<i>`` and ``extra_<name>``."""
         out = {f"interior_{i}": e for i, e in enumerate(self.interior)}

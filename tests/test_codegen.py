@@ -12,6 +12,7 @@
 
 import importlib
 import os
+import pickle
 import subprocess
 import sys
 import time
@@ -48,6 +49,13 @@ def test_jet_round_trip_and_names():
         "u1", "u1_1", "u1_2", "u1_11", "u1_12", "u1_22"
     ]
     assert parse_jet_name("u3_13") == ("u3", (0, 2)) and parse_jet_name("nu_F") == ("nu_F", ())
+
+
+def test_equation_set_pickles_and_is_read_only():
+    eqs = generate.TARGETS["verify_friction"][1]()
+    assert pickle.loads(pickle.dumps(eqs)) == eqs
+    with pytest.raises(TypeError):
+        eqs.boundaries["x1_min"] = ()
 
 
 def test_jet_errors():

@@ -10,7 +10,7 @@ import numpy
 NAME = 'foundation'
 SOURCE = 'derivations.foundation.foundation_equations()'
 INPUT_SHA256 = '14e4a440488284a392186499ff3376c95ab2d269ab977d0d39c9c0e762bad90a'
-CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
+CODEGEN_SHA256 = 'f19579556efb995a520a1b1ff8c060d004730a672a4c7c47407b428c8ddbf803'
 COORDS = ('x1', 'x2', 'x3')
 UNKNOWNS = ('u1', 'u2', 'u3')
 PARAMS = ('lam_bar', 'mu_bar')

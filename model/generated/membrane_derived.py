@@ -10,7 +10,7 @@ import numpy
 NAME = 'membrane_derived'
 SOURCE = "derivations.membrane.membrane_equations('derived')"
 INPUT_SHA256 = '0ec6a407fb7d293f09f1665c536a90008a9c6f39e56dffcefc7cb88cd5d084b9'
-CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
+CODEGEN_SHA256 = 'f19579556efb995a520a1b1ff8c060d004730a672a4c7c47407b428c8ddbf803'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('Lambda', 'V', 'c', 'g', 'l', 'mu', 'nu_F', 'r0', 'rho', 'tau0', 'tau_max')

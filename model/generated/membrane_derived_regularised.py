@@ -10,7 +10,7 @@ import numpy
 NAME = 'membrane_derived_regularised'
 SOURCE = "derivations.membrane.membrane_equations('derived', regularised=True)"
 INPUT_SHA256 = 'f21dfc96c9a2fc72ba55f9b906ba69a5521e6c94256e0039715a9047be2ea6b2'
-CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
+CODEGEN_SHA256 = 'f19579556efb995a520a1b1ff8c060d004730a672a4c7c47407b428c8ddbf803'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('Lambda', 'V', 'c', 'eps', 'g', 'l', 'mu', 'nu_F', 'r0', 'rho', 'tau0', 'tau_max')

@@ -10,7 +10,7 @@ import numpy
 NAME = 'membrane_printed'
 SOURCE = "derivations.membrane.membrane_equations('printed')"
 INPUT_SHA256 = 'd73c9499df026f46052c7d7b4446da6b074b3411736dadc4e09fb799c9b04d99'
-CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
+CODEGEN_SHA256 = 'f19579556efb995a520a1b1ff8c060d004730a672a4c7c47407b428c8ddbf803'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('Lambda', 'V', 'c', 'g', 'l', 'mu', 'nu_F', 'r0', 'rho', 'tau0', 'tau_max')

@@ -10,7 +10,7 @@ import numpy
 NAME = 'membrane_printed_kinetic'
 SOURCE = "derivations.membrane_kinetic.kinetic_equations('printed')"
 INPUT_SHA256 = 'c62122e550c203d7c825b0e68078ccf0cd2d16db9cf61b4cecb9c0a7e3894277'
-CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
+CODEGEN_SHA256 = 'f19579556efb995a520a1b1ff8c060d004730a672a4c7c47407b428c8ddbf803'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('Lambda', 'V', 'c', 'g', 'l', 'mu', 'nu_F', 'r0', 'rho', 'tau0', 'tau_max')

@@ -10,7 +10,7 @@ import numpy
 NAME = 'membrane_printed_regularised'
 SOURCE = "derivations.membrane.membrane_equations('printed', regularised=True)"
 INPUT_SHA256 = '96a1785a25f9e2fbf1d7812ebb4a71aaa5915cd72133c001827db696e9dbed9e'
-CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
+CODEGEN_SHA256 = 'f19579556efb995a520a1b1ff8c060d004730a672a4c7c47407b428c8ddbf803'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('Lambda', 'V', 'c', 'eps', 'g', 'l', 'mu', 'nu_F', 'r0', 'rho', 'tau0', 'tau_max')

@@ -10,7 +10,7 @@ import numpy
 NAME = 'shell_bonded_printed'
 SOURCE = "derivations.shell.shell_equations('bonded', 'printed')"
 INPUT_SHA256 = 'a57fd855308134a3e4ed2be628dce31e7ec44e48d79f286bd2a7a0bd3a43179a'
-CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
+CODEGEN_SHA256 = 'f19579556efb995a520a1b1ff8c060d004730a672a4c7c47407b428c8ddbf803'
 COORDS = ('x1', 'x2', 'x3')
 UNKNOWNS = ('u1', 'u2', 'u3')
 PARAMS = ('Lambda', 'a', 'h', 'lam_bar', 'mu', 'mu_bar', 'nu_F', 'tau0', 'tau_max')

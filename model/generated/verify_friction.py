@@ -10,7 +10,7 @@ import numpy
 NAME = 'verify_friction'
 SOURCE = 'derivations.generate.verify_friction()'
 INPUT_SHA256 = '779f151915f3b895ae5b95b6d936561c13670769a5d5a9acac65135b44f086c2'
-CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
+CODEGEN_SHA256 = 'f19579556efb995a520a1b1ff8c060d004730a672a4c7c47407b428c8ddbf803'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('mu', 'nu_F')

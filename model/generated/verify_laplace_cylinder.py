@@ -10,7 +10,7 @@ import numpy
 NAME = 'verify_laplace_cylinder'
 SOURCE = 'derivations.generate.verify_laplace_cylinder()'
 INPUT_SHA256 = '0d8ffcaba108f73651a480b75a1f475b200403e9cfec8647ea1477d4587b65e7'
-CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
+CODEGEN_SHA256 = 'f19579556efb995a520a1b1ff8c060d004730a672a4c7c47407b428c8ddbf803'
 COORDS = ('x1', 'x2', 'x3')
 UNKNOWNS = ('u1',)
 PARAMS = ('k',)

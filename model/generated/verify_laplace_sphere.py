@@ -10,7 +10,7 @@ import numpy
 NAME = 'verify_laplace_sphere'
 SOURCE = 'derivations.generate.verify_laplace_sphere()'
 INPUT_SHA256 = 'df34efd07fdb8fe7caac9e5e2bc3db113f17324498c6f64ead4c3b3b0b823fbc'
-CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
+CODEGEN_SHA256 = 'f19579556efb995a520a1b1ff8c060d004730a672a4c7c47407b428c8ddbf803'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1',)
 PARAMS = ('R', 'alpha', 'k')

@@ -10,7 +10,7 @@ import numpy
 NAME = 'verify_navier_polar'
 SOURCE = 'derivations.generate.verify_navier_polar()'
 INPUT_SHA256 = 'eb8689136475a4575d913b39a11dd687ac5f4599afac1d05c5f3a7b265179e95'
-CODEGEN_SHA256 = 'c9d2869d24de3e1f7339433c4e6612d3db11c25c20ae7de39fca53a5421214ab'
+CODEGEN_SHA256 = 'f19579556efb995a520a1b1ff8c060d004730a672a4c7c47407b428c8ddbf803'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('lam', 'mu')
