@@ -13,3 +13,37 @@ table1:
 figure3:
   # As table1: ratios, logarithms and a mean of twenty numbers.
   default: {rtol: 1.0e-12, atol: 0.0}
+
+# Section 2.3 membrane products (engineer M). Each nu_F is Newton-converged to
+# |d nu_F| < 1e-11 (membrane.numerics.newton_tol) and recomputed on the same grids, so a rerun
+# differs only by the Newton tolerance and sparse-LU round-off (measured: < 1e-12 between
+# reruns); 1e-9 absolute leaves room for a different BLAS/LU ordering. nu_F_error is a
+# difference of such values (same absolute noise); observed_order is log2 of a ratio of
+# differences ~1e-4, whose noise is ~1e-9/1e-4 = 1e-5, hence atol 1e-4. The belt and capstan
+# columns are closed forms (Brent to 1e-14).
+figure4:
+  default: {rtol: 0.0, atol: 1.0e-9}
+  columns:
+    observed_order: {rtol: 0.0, atol: 1.0e-4}
+    nu_F_capstan: {rtol: 1.0e-12, atol: 0.0}
+    nu_F_belt: {rtol: 0.0, atol: 1.0e-12}
+figure5:
+  default: {rtol: 0.0, atol: 1.0e-9}
+  columns:
+    observed_order: {rtol: 0.0, atol: 1.0e-4}
+    nu_F_belt: {rtol: 0.0, atol: 1.0e-12}
+figure6:
+  default: {rtol: 0.0, atol: 1.0e-9}
+  columns:
+    observed_order: {rtol: 0.0, atol: 1.0e-4}
+figure7:
+  default: {rtol: 0.0, atol: 1.0e-9}
+  columns:
+    observed_order: {rtol: 0.0, atol: 1.0e-4}
+sensitivity:
+  default: {rtol: 0.0, atol: 1.0e-9}
+  columns:
+    observed_order: {rtol: 0.0, atol: 1.0e-4}
+values:
+  # value/error as the figures (nu_F from Newton to 1e-11, belt/capstan closed forms)
+  default: {rtol: 0.0, atol: 1.0e-9}
