@@ -118,8 +118,9 @@ def test_gauge_dependence_is_monotone_and_kinetic_limit():
     assert abs(nus[-1] - kinetic) < 1e-5
 
 
-def test_t0_max_gauge_keeps_u2_nonpositive_on_T0():
-    sol = solve(replace(BASE, c=0.1), COARSE)
+@pytest.mark.parametrize("gauge", ["t0_max", "t0_corner"])
+def test_gauge_keeps_u2_nonpositive_on_T0_for_barrel_shapes(gauge):
+    sol = solve(replace(BASE, c=0.1), replace(COARSE, gauge=gauge))
     assert np.max(sol.u2[:, 0]) <= 1e-15 * np.max(np.abs(sol.u2))
 
 
