@@ -9,6 +9,12 @@ NOTEBOOK_INPUTS["01_capstan_experiment"] = [
     *EXPERIMENT_CODE,
     *rules.figure3.input.code,
 ]
+NOTEBOOK_INPUTS["02_derivation_membrane"] = [
+    f"derivations/{m}.py" for m in ("surface", "membrane", "belt", "jet")
+]
+NOTEBOOK_INPUTS["03_derivation_foundation"] = [
+    f"derivations/{m}.py" for m in ("space", "foundation", "shell", "surface", "jet")
+]
 
 NOTEBOOKS = sorted(glob_wildcards("paper/{name,[0-9][0-9]_[A-Za-z0-9_]+}.py").name)
 
