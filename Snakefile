@@ -22,6 +22,7 @@ NOTEBOOK_SECTIONS = {}  # notebook name -> config sections it reads
 include: "rules/common.smk"
 include: "rules/codegen.smk"
 include: "rules/experiment.smk"
+include: "rules/membrane.smk"
 include: "rules/notebooks.smk"
 
 

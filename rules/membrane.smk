@@ -6,7 +6,6 @@ MEMBRANE_PRODUCTS = ["figure4", "figure5", "figure6", "figure7", "values", "sens
 MEMBRANE_FIGURES = ["figure4", "figure5", "figure6", "figure7", "sensitivity"]
 MEMBRANE_CODE = [
     "model/__main__.py",
-    "model/cli.py",
     "model/products.py",
     "model/validation.py",
     "model/fd.py",
@@ -22,6 +21,8 @@ MEMBRANE_CODE = [
     "derivations/membrane_kinetic.py",
     "model/generated/membrane_derived_regularised.py",
     "model/generated/membrane_printed_regularised.py",
+    "model/generated/membrane_derived_kinetic.py",
+    "model/generated/membrane_printed_kinetic.py",
 ]
 
 
