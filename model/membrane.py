@@ -27,11 +27,8 @@ stalls or diverges.
 from __future__ import annotations
 
 import importlib
-import importlib.util
 import math
-import sys
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 
 import numpy as np
 import scipy.sparse as sps
@@ -46,7 +43,6 @@ from model.validation import (
     require_positive,
 )
 
-ROOT = Path(__file__).resolve().parent.parent
 MIN_N1, MIN_N2 = 5, 5  # fewer nodes cannot carry the second-order stencils plus boundary rows
 GAUGES = ("t0_max", "t0_mean", "t0_centre", "t0_corner")
 FRICTIONS = ("law8", "kinetic")
@@ -163,31 +159,6 @@ class Solution:
         return self.U[self.grid.size :].reshape(self.grid.shape)
 
 
-def _load_kinetic(variant):
-    """ADAPTER until a generated `model.generated.membrane_<variant>_kinetic` exists: generate
-    the module of `derivations.membrane_kinetic` into .cache/generated/ (gitignored; rebuilt
-    when the equation set's hash changes) and import it."""
-    from derivations import codegen
-    from derivations.membrane_kinetic import kinetic_equations
-
-    eqs = kinetic_equations(variant)
-    path = ROOT / ".cache" / "generated" / f"{eqs.name}.py"
-    sha = codegen.input_sha256(eqs)
-    if not path.exists() or sha not in path.read_text():
-        path.parent.mkdir(parents=True, exist_ok=True)
-        text = codegen.generate_module(
-            eqs, f"derivations.membrane_kinetic.kinetic_equations({variant!r})"
-        )
-        tmp = path.with_suffix(".tmp")
-        tmp.write_text(text)
-        tmp.replace(path)
-    spec = importlib.util.spec_from_file_location(f"_membrane_cache.{eqs.name}", path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module
-    spec.loader.exec_module(module)
-    return module
-
-
 _MODULES = {}
 
 
@@ -196,15 +167,8 @@ def equations_module(variant: str, friction: str = "law8"):
     kinetic reading ``membrane_<variant>_kinetic``."""
     key = (variant, friction)
     if key not in _MODULES:
-        if friction == "law8":
-            name = f"model.generated.membrane_{variant}_regularised"
-            _MODULES[key] = importlib.import_module(name)
-        else:
-            try:
-                name = f"model.generated.membrane_{variant}_kinetic"
-                _MODULES[key] = importlib.import_module(name)
-            except ModuleNotFoundError:
-                _MODULES[key] = _load_kinetic(variant)
+        suffix = "regularised" if friction == "law8" else "kinetic"
+        _MODULES[key] = importlib.import_module(f"model.generated.membrane_{variant}_{suffix}")
     return _MODULES[key]
 
 
@@ -333,22 +297,13 @@ class MembraneProblem:
         params = self.op._params({}, np.arange(g.size))
         return getattr(self.module, f"{key}_residual")(*g.coords, jet, params)
 
-    def balance_gradient(self, U, nu_F, rel=1e-7) -> tuple[np.ndarray, float]:
-        """(∂B/∂U, ∂B/∂ν_F): the friction integrand at a node depends only on the jet there,
-        so ∂B/∂U = −ν_F Σ_m D_mᵀ (w ∂(friction)/∂jet_m), the jet derivatives by node-wise
-        central differences (generated extras have no Jacobian)."""
-        g = self.grid
+    def balance_gradient(self, U, nu_F) -> tuple[np.ndarray, float]:
+        """(∂B/∂U, ∂B/∂ν_F) = (−ν_F wᵀ ∂(friction)/∂U, −wᵀ friction), with the generated
+        Jacobian of the friction integrand (Σ_m diag(∂f/∂jet_m) D_m)."""
         key = "extra_nu_F_friction"
-        jet = self.op.jets(U, self.module.DEPENDS[key])
-        grad = np.zeros(self.op.size)
-        for name, values in jet.items():
-            s = rel * max(np.max(np.abs(values)), 1e-12)
-            plus = self._extra(key, U, {**jet, name: values + s})
-            minus = self._extra(key, U, {**jet, name: values - s})
-            coeff = -nu_F * self.weights * (plus - minus) / (2 * s)
-            k, index = self.op._jet_of[name]
-            grad[k * g.size : (k + 1) * g.size] += g.derivative(index).T @ coeff
-        return grad, -float(self.weights @ self._extra(key, U, jet))
+        nodes = np.arange(self.grid.size)
+        grad = -nu_F * (self.op.jacobian(key, U, nodes).T @ self.weights)
+        return grad, -float(self.weights @ self._extra(key, U))
 
     def full_residual(self, X) -> np.ndarray:
         U, nu_F, lam = self._split(X)
