@@ -42,14 +42,20 @@ from __future__ import annotations
 import functools
 import importlib
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sps
 
 from model.fd import Grid
-from model.foundation import Scene, foundation_grid, foundation_module, mode_solver, module_params
+from model.foundation import (
+    ModeSolver,
+    Scene,
+    foundation_grid,
+    foundation_module,
+    module_params,
+)
 from model.operator import DiscreteOperator
 
 
@@ -178,8 +184,8 @@ class Solution:
     multiplier: np.ndarray  # λ on the limiting nodes, 0 elsewhere
     weights: np.ndarray
     band_weights: np.ndarray
-    newton_iterations: int
-    active_set_iterations: int
+    newton_iterations: int  # linear solves (the bonded one included)
+    active_set_iterations: int  # updates of the limiting map
     residual: float  # ‖R_S‖ at exit relative to ‖R_S(0)‖ (the edge loads)
     history: list = field(default_factory=list)
 
@@ -204,6 +210,7 @@ class ContactSolver:
     def __init__(self, scene: Scene, shape: tuple[int, int, int], solver_cfg: dict):
         self.scene, self.shape = scene, tuple(shape)
         self.cfg = solver_cfg
+        self.symmetric = bool(solver_cfg["x_symmetric"])
         self.grid = ContactGrid(scene, self.shape)
         g = self.grid
         self.ops = {
@@ -214,154 +221,211 @@ class ContactSolver:
         self.fop = DiscreteOperator(fmod, g, module_params(fmod, scene))
         self.n = g.surface.size
         self.m = 3 * self.n
-        self._responses()
-        self.sets = g.edge_sets()
-        # ‖R_S(0)‖ of the bonded rows: the edge loads, the scale of the residuals reported
-        self.load_norm = float(
-            np.linalg.norm(self.rows(np.zeros(3 * g.size), np.zeros(self.n, bool), False)[0])
-        )
+        self.layout = self._layout(g.edge_sets())
+        self._reduce()
 
-    # -- the foundation's response on ω -------------------------------------------------
-    def _responses(self):
-        """resp[j, c', i_l, k_l, (c, i)]: U at local (c', x i_l, θ offset j, layer k_l) for a
-        unit load on row c of the r = a node (x index ix[i], θ index 0)."""
-        ms = mode_solver(self.scene, self.shape)
-        n_x, n_theta, n_r = self.shape
+    def _layout(self, sets):
+        """The fixed row layout: row s·n + p is slot s of ω̄ node p; per node kind, the keys of
+        its three slots (the same in both cases; the modules differ)."""
+        layout = [(sets["inner"], ("interior_0", "interior_1", "interior_2"))]
+        for edge in ("T0", "Tmax", "free"):
+            layout.append((sets[edge], (f"{edge}_0", f"{edge}_1", "interior_2")))
+        for edge in ("T0", "Tmax"):
+            layout.append((sets[f"corner_{edge}"], (f"{edge}_0", "free_0", "interior_2")))
+        return layout
+
+    def _rows(self, case, U_loc, mask, jacobian=True):
+        """(row indices, residual, Jacobian over the local unknowns) of ``case``'s rows at the
+        ω̄ nodes where ``mask`` holds."""
+        op = self.ops[case]
+        idx, R, J = [], [], []
+        for pos, keys in self.layout:
+            pos = pos[mask[pos]]
+            if pos.size == 0:
+                continue
+            nodes = self.grid.surface[pos]
+            for slot, key in enumerate(keys):
+                idx.append(slot * self.n + pos)
+                R.append(np.broadcast_to(op.residual(key, U_loc, nodes), pos.shape))
+                if jacobian:
+                    J.append(op.jacobian(key, U_loc, nodes))
+        J = sps.vstack(J, format="csr") if jacobian else None
+        return np.concatenate(idx), np.concatenate(R), J
+
+    # -- the foundation's response on ω, and the reduced system -----------------------------
+    def _basis(self):
+        """Loads y = B z. Without symmetry B = I. With the x → −x symmetry (u¹ and the
+        x-traction odd in x, the rest even) z is the load at x ≤ 0, mirrored with sign −1 for
+        the x-component, which vanishes at x = 0; the rows kept are those of the nodes at
+        x ≤ 0, less the rows odd in x at x = 0 (Tan¹ and the edge shear), which the
+        symmetric field meets exactly. Returns the sources ((c, i, sign), ...) and the
+        rows kept."""
         g = self.grid
         nxo = g.ix.size
-        rhs = np.zeros((3, n_x, n_r, 3, nxo))
+        i_node = np.arange(self.n) // g.jt.size
+        if not self.symmetric:
+            self.half = np.ones(self.n, dtype=bool)
+            sources = tuple(((c, i, 1.0),) for c in range(3) for i in range(nxo))
+            return sources, np.arange(self.m)
+        if nxo % 2 == 0:
+            raise ValueError("the x-symmetric solve needs x = 0 to be a node")
+        center = nxo // 2
+        self.half = i_node <= center
+        sources = []
         for c in range(3):
-            rhs[c, g.ix, n_r - 1, c, np.arange(nxo)] = 1.0
-        rhs = rhs.reshape(ms.n2, 3 * nxo)
-        K = n_theta // 2 + 1
-        U_hat = ms.solve_hat(np.broadcast_to(rhs, (K, *rhs.shape)).astype(complex))
-        U_hat = U_hat.reshape(K, 3, n_x, n_r, 3 * nxo)
-        xs = np.arange(g.ix[0] - 1, g.ix[-1] + 2)
-        U_hat = U_hat[:, :, xs][:, :, :, n_r - 4 :]
-        self.resp = np.fft.irfft(U_hat, n=n_theta, axis=0)
-        self.theta_local = g.jt[0] - 1 + np.arange(g.jt.size + 2)
+            sign = -1.0 if c == 0 else 1.0
+            sources += [((c, i, 1.0), (c, nxo - 1 - i, sign)) for i in range(center)]
+            if c != 0:
+                sources.append(((c, center, 1.0),))
+        odd_slot = [0, 1, 1, 1, None, None]  # per layout entry: inner, T0, Tmax, free, corners
+        rows = []
+        for (pos, _), odd in zip(self.layout, odd_slot, strict=True):
+            pos = pos[self.half[pos]]
+            for slot in range(3):
+                p = pos[i_node[pos] < center] if slot == odd else pos
+                rows.append(slot * self.n + p)
+        return tuple(sources), np.sort(np.concatenate(rows))
 
-    def _Zq(self, q: int) -> np.ndarray:
-        """Columns of Z for the loads at ω θ-node q: (3·local size, 3 n_x,ω), columns (c, i)."""
-        shift = (self.theta_local - self.grid.jt[q]) % self.shape[1]
-        Zq = self.resp[shift]  # (nθ_l, 3, nx_l, 4, S)
-        return np.ascontiguousarray(Zq.transpose(1, 2, 0, 3, 4)).reshape(-1, Zq.shape[-1])
+    def _reduce(self):
+        """Z on the local unknowns the shell rows read (``used``) for the load basis, the
+        bonded rows' reduced matrix K_b = J_b Z and their loads R_b(0) (bonded rows are
+        linear)."""
+        g = self.grid
+        nto = g.jt.size
+        sources, self.rows_kept = self._basis()
+        self.row_pos = np.full(self.m, -1)
+        self.row_pos[self.rows_kept] = np.arange(self.rows_kept.size)
+        resp = responses(replace(self.scene, E_bar=1.0), self.shape, sources) / self.scene.E_bar
+        everywhere = np.ones(self.n, dtype=bool)
+        zero = np.zeros(3 * g.size)
+        idx_b, R_b0, J_b = self._rows("bonded", zero, everywhere)
+        probe = np.random.default_rng(0).standard_normal(3 * g.size)  # generic point
+        _, _, J_l = self._rows("limiting", probe, everywhere)
+        J_f = sps.vstack(  # the traction read for the outputs
+            [
+                self.fop.jacobian(k, zero, g.surface)
+                for k in foundation_module().BOUNDARIES["outer_free"]
+            ]
+        ).tocsr()
+        self.used = np.unique(np.concatenate([J_b.indices, J_l.indices, J_f.indices]))
+        # Z[used, (σ, q)]: the response to source σ at ω θ-node q is the response to it at
+        # θ index 0 shifted by θ index jt[q] (θ-translation invariance)
+        c_l, node_l = np.divmod(self.used, g.size)
+        i_l, j_l, k_l = g.local.multi_index(node_l)
+        theta_l = g.jt[0] - 1 + j_l
+        self.Z = np.empty((self.used.size, len(sources) * nto))
+        for q in range(nto):
+            shift = (theta_l - g.jt[q]) % self.shape[1]
+            self.Z[:, q::nto] = resp[shift, c_l, i_l, k_l]
+        if self.Z.shape[1] != self.rows_kept.size:
+            raise ValueError(f"{self.Z.shape[1]} loads but {self.rows_kept.size} rows")
+        pos = self.row_pos[idx_b]
+        keep = pos >= 0
+        self.R_b0 = np.empty(self.rows_kept.size)
+        self.R_b0[pos[keep]] = R_b0[keep]
+        self.K_b = np.empty((self.rows_kept.size, self.Z.shape[1]))
+        self.K_b[pos[keep]] = J_b[np.flatnonzero(keep)][:, self.used] @ self.Z
+        # ‖R_S(0)‖ of the bonded rows: the edge loads, the scale of the residuals reported
+        self.load_norm = float(np.linalg.norm(self.R_b0))
 
-    def _columns(self, q: int) -> np.ndarray:
-        """Positions in y of the columns of `_Zq` (y ordered (c, ω node (i, q)))."""
-        nxo, nto = self.grid.ix.size, self.grid.jt.size
-        c, i = np.divmod(np.arange(3 * nxo), nxo)
-        return c * self.n + i * nto + q
+    def mirror(self, values: np.ndarray) -> np.ndarray:
+        """With the symmetric solve: values at x > 0 copied from their mirror nodes."""
+        if not self.symmetric:
+            return values
+        g = self.grid
+        i, q = np.divmod(np.arange(self.n), g.jt.size)
+        return values[np.where(self.half, i, g.ix.size - 1 - i) * g.jt.size + q]
 
     def local_field(self, y: np.ndarray) -> np.ndarray:
-        """U at the local nodes (stacked like the ContactGrid unknowns) for the load y."""
+        """U at the local nodes (stacked like the ContactGrid unknowns; zero where no shell
+        row reads it) for the load y."""
         out = np.zeros(3 * self.grid.size)
-        for q in range(self.grid.jt.size):
-            out += self._Zq(q) @ y[self._columns(q)]
+        out[self.used] = self.Z @ y
         return out
 
-    def reduced_matrix(self, J: sps.csr_matrix) -> np.ndarray:
-        """J Z (dense m × m) for shell-row Jacobian J over the local unknowns."""
-        out = np.empty((J.shape[0], self.m))
-        for q in range(self.grid.jt.size):
-            out[:, self._columns(q)] = J @ self._Zq(q)
-        return out
-
-    # -- the shell rows -------------------------------------------------------------------
-    def _blocks(self, limiting: np.ndarray):
-        """(positions on ω̄, case, key) for the 3 rows of every ω̄ node, given the limiting
-        map."""
-        s = self.sets
-        blocks = []
-        for case, mask in (("bonded", ~limiting), ("limiting", limiting)):
-            inner = s["inner"][mask[s["inner"]]]
-            blocks += [(inner, case, f"interior_{k}") for k in range(3)]
-            for edge in ("T0", "Tmax", "free"):
-                nodes = s[edge][mask[s[edge]]]
-                blocks += [(nodes, case, f"{edge}_{k}") for k in range(2)]
-                blocks.append((nodes, case, "interior_2"))
-            for edge in ("T0", "Tmax"):
-                nodes = s[f"corner_{edge}"][mask[s[f"corner_{edge}"]]]
-                blocks += [(nodes, case, f"{edge}_0"), (nodes, case, "free_0")]
-                blocks.append((nodes, case, "interior_2"))
-        return blocks
-
-    def rows(self, U_loc, limiting, jacobian=True):
-        """Shell residual R_S (m) and, if asked, its Jacobian over the local unknowns."""
-        R, J = [], []
-        for pos, case, key in self._blocks(limiting):
-            nodes = self.grid.surface[pos]
-            R.append(self.ops[case].residual(key, U_loc, nodes))
-            if jacobian:
-                J.append(self.ops[case].jacobian(key, U_loc, nodes))
-        R = np.concatenate(R)
-        return R, (sps.vstack(J, format="csr") if jacobian else None)
+    def full_rows(self, U_loc, limiting):
+        """R_S and its Jacobian over the local unknowns at U_loc, rows in the layout order."""
+        parts = [
+            self._rows(case, U_loc, mask)
+            for case, mask in (("bonded", ~limiting), ("limiting", limiting))
+            if mask.any()
+        ]
+        idx = np.concatenate([p[0] for p in parts])
+        order = np.argsort(idx)
+        R = np.concatenate([p[1] for p in parts])[order]
+        J = sps.vstack([p[2] for p in parts], format="csr")[order]
+        return R, J
 
     def surface_values(self, op, key, U_loc) -> np.ndarray:
         return np.broadcast_to(op.residual(key, U_loc, self.grid.surface), (self.n,))
 
     # -- iterations -----------------------------------------------------------------------
-    def newton(self, y, limiting, history):
-        """Newton's method on R_S(Z y) = 0 for a fixed limiting map; returns y, iterations,
-        final residual. Converged when ‖δy‖ ≤ rtol ‖y‖ (the paper's |1 − ‖u_{m+1}‖/‖u_m‖| rule,
-        applied to the step)."""
-        rtol, max_it = self.cfg["newton_rtol"], self.cfg["newton_max_iterations"]
-        linear = not limiting.any()
-        for it in range(1, max_it + 1):
-            U_loc = self.local_field(y)
-            R, J = self.rows(U_loc, limiting)
-            K = self.reduced_matrix(J)
-            dy = sla.lu_solve(sla.lu_factor(K, check_finite=False), -R, check_finite=False)
-            y = y + dy
-            step = float(np.linalg.norm(dy) / max(np.linalg.norm(y), 1e-300))
-            history.append({"kind": "newton", "step": step, "limiting": int(limiting.sum())})
-            if linear or step <= rtol:
-                R_new, _ = self.rows(self.local_field(y), limiting, jacobian=False)
-                return y, it, float(np.linalg.norm(R_new) / self.load_norm)
-        raise ConvergenceError(
-            f"Newton did not converge in {max_it} iterations on a limiting map of "
-            f"{int(limiting.sum())} nodes: last relative step {step:.3g} > {rtol}"
-        )
+    def residual(self, y, limiting, jacobian=True):
+        """R_S(Z y) on the rows kept and (if asked) its reduced Jacobian: bonded rows from
+        K_b, limiting rows evaluated."""
+        R = self.R_b0 + self.K_b @ y
+        K = self.K_b.copy() if jacobian else None
+        mask = limiting & self.half
+        if mask.any():
+            idx, R_l, J_l = self._rows("limiting", self.local_field(y), mask, jacobian)
+            pos = self.row_pos[idx]
+            keep = pos >= 0
+            R[pos[keep]] = R_l[keep]
+            if jacobian:
+                K[pos[keep]] = J_l[np.flatnonzero(keep)][:, self.used] @ self.Z
+        return R, K
+
+    def newton_step(self, y, limiting):
+        """One Newton step on R_S(Z y) = 0 with the rows of the limiting map: returns the new
+        y and the relative step ‖δy‖/‖y‖."""
+        R, K = self.residual(y, limiting)
+        dy = sla.lu_solve(sla.lu_factor(K, check_finite=False), -R, check_finite=False)
+        y = y + dy
+        return y, float(np.linalg.norm(dy) / max(np.linalg.norm(y), 1e-300))
+
+    def state(self, y, limiting):
+        """(U_loc, u on ω̄, indicator g, multiplier λ) at the load y."""
+        U_loc = self.local_field(y)
+        u = np.stack([U_loc[k * self.grid.size + self.grid.surface] for k in range(3)])
+        bonded = self.ops["bonded"]
+        g = self.surface_values(bonded, "extra_friction_indicator", U_loc)
+        norm = self.surface_values(bonded, "interior_2", U_loc)
+        lam = np.where(limiting, self.scene.h * norm / (2 * self.scene.nu_F), 0.0)
+        return U_loc, u, g, lam
 
     def solve(self) -> Solution:
-        """Bonded solve, then the primal–dual active-set iteration if the friction condition
-        fails anywhere (see module docstring)."""
-        tol = self.cfg["friction_rtol"]
-        max_outer = self.cfg["active_set_max_iterations"]
-        bonded_op, fop = self.ops["bonded"], self.fop
+        """Bonded solve, then a semismooth Newton (primal–dual active-set) iteration if the
+        friction condition fails anywhere (see module docstring): each step updates the
+        limiting map from (g, λ) and takes one Newton step on it; it stops when the map is
+        unchanged after a step that met the Newton tolerance (a step on a map without
+        limiting nodes is linear and exact)."""
+        tol, rtol = self.cfg["friction_rtol"], self.cfg["newton_rtol"]
+        max_it = self.cfg["newton_max_iterations"]
         limiting = np.zeros(self.n, dtype=bool)
-        history = []
-        y, newton_its, res = self.newton(np.zeros(self.m), limiting, history)
-        outer = 0
+        y, step = self.newton_step(np.zeros(self.rows_kept.size), limiting)
+        history = [{"limiting": 0, "step": step}]
+        converged, changes = True, 0
         while True:
-            U_loc = self.local_field(y)
-            u = np.stack([U_loc[k * self.grid.size + self.grid.surface] for k in range(3)])
-            g = self.surface_values(bonded_op, "extra_friction_indicator", U_loc)
-            scale = tol * max(float(np.abs(u).max()), 1e-300)
-            lam = np.where(
-                limiting,
-                self.scene.h
-                * self.surface_values(bonded_op, "interior_2", U_loc)
-                / (2 * self.scene.nu_F),
-                0.0,
-            )
-            lam_scale = tol * max(float(np.abs(lam).max()), 1e-300)
-            new = (limiting & (lam >= -lam_scale)) | (~limiting & (g > scale))
-            history.append(
-                {"kind": "active_set", "limiting": int(new.sum()), "max_g": float(g.max())}
-            )
-            if np.array_equal(new, limiting):
+            U_loc, u, g, lam = self.state(y, limiting)
+            g_tol = tol * max(float(np.abs(u).max()), 1e-300)
+            lam_tol = tol * max(float(np.abs(lam).max()), 1e-300)
+            new = self.mirror((limiting & (lam >= -lam_tol)) | (~limiting & (g > g_tol)))
+            if converged and np.array_equal(new, limiting):
                 break
-            outer += 1
-            if outer > max_outer:
+            if len(history) >= max_it:
                 raise ConvergenceError(
-                    f"active set not settled after {max_outer} updates: {int(new.sum())} "
-                    f"limiting nodes, {int((new != limiting).sum())} still changing, "
-                    f"max indicator {g.max():.3g}"
+                    f"friction iteration not converged in {max_it} Newton steps: "
+                    f"{int(new.sum())} limiting nodes, {int((new != limiting).sum())} changing, "
+                    f"last relative step {step:.3g} (tolerance {rtol}), max g {g.max():.3g}"
                 )
+            changes += int(not np.array_equal(new, limiting))
             limiting = new
-            y, its, res = self.newton(y, limiting, history)
-            newton_its += its
+            y, step = self.newton_step(y, limiting)
+            converged = step <= rtol or not limiting.any()
+            history.append({"limiting": int(limiting.sum()), "step": step})
+        R, _ = self.residual(y, limiting, jacobian=False)
+        res = float(np.linalg.norm(R) / self.load_norm)
+        fop = self.fop
         shear = self.surface_values(fop, "extra_shear_squared", U_loc)
         stress = self.surface_values(fop, "extra_stress_squared", U_loc)
         traction = np.stack([self.surface_values(fop, f"outer_free_{k}", U_loc) for k in range(3)])
@@ -373,9 +437,32 @@ class ContactSolver:
             displacement_squared=slip**2 + u[2] ** 2, indicator=g, limiting=limiting,
             multiplier=lam, weights=self.grid.weights(self.scene),
             band_weights=self.grid.weights(self.scene, self.cfg["band_fraction"]),
-            newton_iterations=newton_its, active_set_iterations=outer, residual=res,
+            newton_iterations=len(history), active_set_iterations=changes, residual=res,
             history=history,
         )  # fmt: skip
+
+
+@functools.lru_cache(maxsize=4)
+def responses(scene: Scene, shape: tuple, sources: tuple) -> np.ndarray:
+    """resp[j, c', i_l, k_l, σ]: the foundation's response at the local node (x index i_l,
+    θ offset j, layer k_l from r = a − 3h_r), component c', to the load σ = ((c, i, w), ...):
+    w on row c of the r = a node (x index ix[i], θ index 0). One θ-DFT solve for all loads.
+    A₀ is linear in Ē at fixed ν̄ off its Dirichlet rows, so the response for Ē is this one
+    (Ē = 1) over Ē."""
+    ms = ModeSolver(scene, shape)
+    n_x, n_theta, n_r = shape
+    g = ContactGrid(scene, shape)
+    rhs = np.zeros((3, n_x, n_r, len(sources)))
+    for sigma, parts in enumerate(sources):
+        for c, i, w in parts:
+            rhs[c, g.ix[i], n_r - 1, sigma] += w
+    rhs = rhs.reshape(ms.n2, len(sources))
+    xs = np.arange(g.ix[0] - 1, g.ix[-1] + 2)
+    c, i, k = np.meshgrid(np.arange(3), xs, np.arange(n_r - 4, n_r), indexing="ij")
+    rows = ((c * n_x + i) * n_r + k).ravel()
+    U_hat = ms.solve_hat(rhs.astype(complex), rows=rows)
+    U_hat = U_hat.reshape(n_theta // 2 + 1, 3, xs.size, 4, len(sources))
+    return np.fft.irfft(U_hat, n=n_theta, axis=0)
 
 
 @functools.lru_cache(maxsize=64)
@@ -417,7 +504,7 @@ def monolithic_solve(scene: Scene, shape: tuple, solver_cfg: dict, limiting: np.
     U = np.zeros(A0.shape[0])
     for case_map in (np.zeros_like(limiting), limiting):  # bonded start, then the given map
         for _ in range(solver_cfg["newton_max_iterations"]):
-            R, J = fast.rows(U[cols], case_map)
+            R, J = fast.full_rows(U[cols], case_map)
             A = A0.copy()
             A[shell_rows] = J @ P
             rhs = -(A0.tocsr() @ U)

@@ -18,7 +18,6 @@ monolithic sparse solve of the same discrete system to round-off (tested).
 
 from __future__ import annotations
 
-import functools
 import importlib
 import math
 from dataclasses import dataclass
@@ -159,39 +158,48 @@ def linear_matrix(system: System) -> sps.csr_matrix:
 class ModeSolver:
     """Solve A₀ U = f by a DFT in θ: one sparse LU per mode k = 0 … N_θ/2 of the (x, r)
     matrix A_k = Σ_o M_o e^{2πi k o/N_θ}, the blocks M_o read off A₀ assembled on a periodic
-    slab of 5 θ-nodes with the same spacing (coefficients do not depend on θ)."""
+    slab of 5 θ-nodes with the same spacing (coefficients do not depend on θ).
+
+    θ → −θ maps u² to −u², so every coupling of u² with u¹, u³ is odd in θ-differences:
+    with D = diag(1, i, 1) over the components, D⁻¹ A_k D is real (checked), and each mode
+    costs one real LU. Modes are factored one at a time and not kept (memory).
+    """
 
     SLAB = 5
 
     def __init__(self, scene: Scene, shape: tuple[int, int, int]):
         self.scene = scene
-        self.shape = shape
+        self.shape = tuple(shape)
         n_x, n_theta, n_r = shape
         slab = foundation_grid(scene, shape, theta_span=self.SLAB)
         J = linear_matrix(foundation_system(slab, scene)).tocoo()
-        n_u = 3
         ns = slab.size
         comp_r, node_r = np.divmod(J.row, ns)
         ix_r, j_r, ir_r = np.unravel_index(node_r, slab.shape)
         comp_c, node_c = np.divmod(J.col, ns)
         ix_c, j_c, ir_c = np.unravel_index(node_c, slab.shape)
-        # θ-invariance: rows at every slab θ give the same stencil (checked on the offsets)
         offset = (j_c - j_r + self.SLAB // 2) % self.SLAB - self.SLAB // 2
         if np.abs(offset).max() > 1:
             raise ValueError("foundation stencil reaches beyond θ-offset ±1")
-        n2 = n_u * n_x * n_r
+        self.n2 = n2 = 3 * n_x * n_r
         row2 = (comp_r * n_x + ix_r) * n_r + ir_r
         col2 = (comp_c * n_x + ix_c) * n_r + ir_c
-        keep = j_r == 0
         self.blocks = {}
         for o in (-1, 0, 1):
-            sel = keep & (offset == o)
+            sel = (j_r == 0) & (offset == o)
             self.blocks[o] = sps.csr_matrix((J.data[sel], (row2[sel], col2[sel])), shape=(n2, n2))
-        self._check_theta_invariance(J, row2, col2, offset, j_r, n2)
-        self.n2 = n2
-        self.lu = [self._factor(k) for k in range(n_theta // 2 + 1)]
+        self._check_theta_invariance(J, row2, col2, offset, j_r)
+        # D = diag(1, i, 1): the scaling that makes every mode matrix real
+        self.D = np.repeat(np.array([1, 1j, 1]), n_x * n_r)
+        for k in (1, n_theta // 3):
+            A = self.mode_matrix(k)
+            if abs(A.imag).max() > 1e-13 * abs(A).max():
+                raise ValueError(
+                    f"D⁻¹ A_k D is not real (k = {k}); the foundation is not symmetric under θ → −θ"
+                )
 
-    def _check_theta_invariance(self, J, row2, col2, offset, j_r, n2):
+    def _check_theta_invariance(self, J, row2, col2, offset, j_r):
+        n2 = self.n2
         for j in range(1, self.SLAB):
             for o in (-1, 0, 1):
                 sel = (j_r == j) & (offset == o)
@@ -205,29 +213,28 @@ class ModeSolver:
                     )
 
     def mode_matrix(self, k: int) -> sps.csc_matrix:
-        """A_k = Σ_o M_o e^{2πi k o/N_θ}."""
+        """D⁻¹ A_k D with A_k = Σ_o M_o e^{2πi k o/N_θ} (complex dtype, real values)."""
         n_theta = self.shape[1]
         A = sum(self.blocks[o] * np.exp(2j * np.pi * k * o / n_theta) for o in (-1, 0, 1))
-        return sps.csc_matrix(A)
+        return sps.csc_matrix(sps.diags(1 / self.D) @ A @ sps.diags(self.D))
 
-    def _factor(self, k):
-        A = self.mode_matrix(k)
-        if k == 0 or 2 * k == self.shape[1]:
-            real = np.ascontiguousarray(A.data.real)
-            return spla.splu(sps.csc_matrix((real, A.indices, A.indptr), A.shape))
-        return spla.splu(A)
-
-    def solve_hat(self, f_hat: np.ndarray) -> np.ndarray:
-        """Per mode: f_hat[k] of shape (n2, m) -> A_k⁻¹ f_hat[k] (complex, k = 0 … N_θ/2)."""
-        out = np.empty(f_hat.shape, dtype=complex)
-        for k, lu in enumerate(self.lu):
-            rhs = f_hat[k]
-            if k == 0 or 2 * k == self.shape[1]:  # real matrix: real and imaginary parts apart
-                out[k] = lu.solve(np.ascontiguousarray(rhs.real)) + 1j * lu.solve(
-                    np.ascontiguousarray(rhs.imag)
-                )
-            else:
-                out[k] = lu.solve(np.ascontiguousarray(rhs, dtype=complex))
+    def solve_hat(self, f_hat, rows=None) -> np.ndarray:
+        """Per mode k = 0 … N_θ/2: A_k⁻¹ f_hat[k] (f_hat[k] of shape (n2, m); one array for
+        all modes if 2-D), restricted to ``rows`` of the (component, x, r) ordering."""
+        n_theta = self.shape[1]
+        K = n_theta // 2 + 1
+        rows = np.arange(self.n2) if rows is None else np.asarray(rows)
+        f_hat = np.asarray(f_hat)
+        out = np.empty((K, rows.size, f_hat.shape[-1]), dtype=complex)
+        for k in range(K):
+            A = self.mode_matrix(k)
+            lu = spla.splu(
+                sps.csc_matrix((np.ascontiguousarray(A.data.real), A.indices, A.indptr), A.shape)
+            )
+            rhs = (f_hat if f_hat.ndim == 2 else f_hat[k]) / self.D[:, None]
+            x = lu.solve(np.ascontiguousarray(np.hstack([rhs.real, rhs.imag])))
+            m = rhs.shape[1]
+            out[k] = (x[rows, :m] + 1j * x[rows, m:]) * self.D[rows, None]
         return out
 
     def solve(self, f: np.ndarray) -> np.ndarray:
@@ -239,9 +246,3 @@ class ModeSolver:
         U_hat = self.solve_hat(F_hat)[:, :, 0].reshape(-1, 3, n_x, n_r)
         U = np.fft.irfft(np.moveaxis(U_hat, 0, 2), n=n_theta, axis=2)
         return U.reshape(-1)
-
-
-@functools.lru_cache(maxsize=4)
-def mode_solver(scene: Scene, shape: tuple[int, int, int]) -> ModeSolver:
-    """Cached `ModeSolver` (a scene's factorisations are reused by every solve on it)."""
-    return ModeSolver(scene, shape)
