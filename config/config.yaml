@@ -48,3 +48,37 @@ membrane:
     nu: [0.0, 0.1, 0.2, 0.25, 0.3, 0.4, 0.45]
     E: [250.0, 500.0, 1000.0, 2000.0, 4000.0]
     V: [0.0, 0.01, 0.1, 0.5, 1.0]
+
+# Section 3.3: shell-membrane on the elastic foundation with static friction; Figures 8-10
+# (engineer S). Paper's values; model/foundation.py and model/contact.py.
+foundation:
+  scene:                  # fixed for all experiments (Section 3.3)
+    nu_F: 1.0             # coefficient of friction of Hypothesis 1, > 0
+    h: 0.001              # shell thickness, > 0
+    a: 1.0                # outer radius of the foundation = radius of the shell
+    ell: 0.25             # contact region x in (-ell, ell), theta in (-pi/2, 0); ell < L
+    L: 0.5                # foundation x in (-L, L); L/ell an integer (edges on nodes)
+    E: 1000.0             # Young's modulus of the shell
+    nu: 0.25              # Poisson's ratio of the shell, in (-1, 1/2)
+    nu_bar: 0.0           # Poisson's ratio of the foundation, in (-1, 1/2)
+    tau0: 1.0             # traction on the edge theta = -pi/2
+    tau_max: 2.0          # traction on the edge theta = 0; tau_max >= tau0
+    E_bar: 10.0           # Young's modulus of the foundation (Figures 9, 10)
+    a0: 0.25              # inner radius of the foundation (Figure 8); a0 < a
+  figure8:
+    E_bar: [10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 100.0]
+  figure9:
+    a0: [0.25, 0.30, 0.35, 0.40, 0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75]   # 5/20 ... 15/20
+  figure10:
+    a0: [0.25, 0.30, 0.35, 0.40, 0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75]
+  numerics:
+    n_x_contact: 20       # grid intervals across [-ell, ell] (h_x = 0.025; h_r as close to h_x)
+    n_theta_contact: 60   # grid intervals across [-pi/2, 0] (a h_theta = 0.026); N_theta = 4x
+    x_symmetric: true     # solve for x -> -x symmetric loads only (tested against the full solve)
+    newton_rtol: 1.0e-10  # Newton step |dy|/|y| (the paper's |1 - |u_m+1|/|u_m|| < 1e-10)
+    newton_max_iterations: 40   # semismooth Newton steps (bonded solve included) before raising
+    friction_rtol: 1.0e-10      # g > tol max|u| joins, lambda < -tol max|lambda| leaves the
+                                # limiting set
+    band_fraction: 0.1    # converging measure: omega less a band of 1/10 of each side's extent
+  grid_study: [[10, 30], [20, 60], [30, 90]]   # (n_x_contact, n_theta_contact), one scene per figure
+  fields_dir: null        # directory for per-scene fields (.npz); null: none (set by the rules)
