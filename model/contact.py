@@ -442,7 +442,7 @@ class ContactSolver:
         )  # fmt: skip
 
 
-@functools.lru_cache(maxsize=4)
+@functools.lru_cache(maxsize=16)
 def responses(scene: Scene, shape: tuple, sources: tuple) -> np.ndarray:
     """resp[j, c', i_l, k_l, σ]: the foundation's response at the local node (x index i_l,
     θ offset j, layer k_l from r = a − 3h_r), component c', to the load σ = ((c, i, w), ...):

@@ -38,6 +38,9 @@ PRODUCTS = {
         Product("figure7", "model.membrane_products:figure7", ("membrane",)),
         Product("values", "model.membrane_products:values", ("membrane",)),
         Product("sensitivity", "model.membrane_products:sensitivity", ("membrane",)),
+        Product("figure8", "model.foundation_results:figure8", ("foundation",)),
+        Product("figure9", "model.foundation_results:figure9", ("foundation",)),
+        Product("figure10", "model.foundation_results:figure10", ("foundation",)),
     )
 }
 

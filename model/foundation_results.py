@@ -1,0 +1,191 @@
+"""Figures 8–10 of Section 3.3 from the config block ``foundation``: scenes, the paper's
+surface sums, their L² counterparts, converging measures, and the per-scene fields.
+
+Surface quantities on r = a over the contact region ω̄ (the captions: "in the contact
+region"), at the grid nodes of ω̄:
+
+- total displacement  (Σ_{Δx¹,Δx²} u_i u^i)^{1/2}  and  ‖u‖_{L²(ω)} = (∫_ω u_i u^i dω)^{1/2},
+- total shear         |Σ T³_α T^α_3|^{1/2}        and  (∫_ω T³_α T^α_3 dω)^{1/2},
+- total stress        |Σ T³_i T^i_3|^{1/2}        and  (∫_ω T³_i T^i_3 dω)^{1/2},
+
+dω = a dx dθ, trapezoidal rule. The sums grow with the number of nodes; the L² norms are the
+grid-independent quantities. Converging measures beside them: the same norms over ω less a band
+of ``band_fraction`` of each side's extent along ∂ω (``*_l2_band``), and the resultant shear
+force |∫_ω (T³₁ e_x + a⁻¹T³₂ e_θ) dω| (``shear_resultant``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from model.contact import Solution, solve_scene
+from model.foundation import Scene, grid_shape
+
+SCENE_KEYS = ("nu_F", "h", "a", "ell", "L", "E", "nu", "nu_bar", "tau0", "tau_max", "E_bar", "a0")
+
+
+def base_scene(cfg: dict) -> Scene:
+    """The Scene of ``cfg["foundation"]["scene"]`` (validated: ParameterError if bad)."""
+    s = cfg["foundation"]["scene"]
+    missing = [k for k in SCENE_KEYS if k not in s]
+    if missing:
+        raise KeyError(f"foundation.scene lacks {missing}")
+    return Scene(**{k: float(s[k]) for k in SCENE_KEYS})
+
+
+def numerics(cfg: dict) -> tuple[dict, tuple[int, int]]:
+    """(solver settings, (n_x_contact, n_theta_contact))."""
+    n = dict(cfg["foundation"]["numerics"])
+    grid = (int(n.pop("n_x_contact")), int(n.pop("n_theta_contact")))
+    return n, grid
+
+
+def scenes(cfg: dict, figure: str) -> list[tuple[float, Scene]]:
+    """(scanned value, Scene) of Figure 8 (Ē), 9 or 10 (a₀); every scene validated before
+    any solve."""
+    base = base_scene(cfg)
+    key = "E_bar" if figure == "figure8" else "a0"
+    return [(float(v), replace(base, **{key: float(v)})) for v in cfg["foundation"][figure][key]]
+
+
+def resultants(sol: Solution) -> dict[str, np.ndarray]:
+    """Euclidean resultants (x, y, z) with X̄ = (x, r sin θ, r cos θ) (Section 3.3):
+    ``foundation``: ∫_ω T³_j g^j dω, the force the shell passes to the foundation
+    (g^j/|g_j| = e_x, e_θ/r, e_r); ``shear``: its tangential part; ``edges``: the shell's edge
+    forces 2ℓh (τ_max e_θ(0) − τ₀ e_θ(−π/2)) = 2ℓh (0, τ_max, −τ₀)."""
+    s, th, w = sol.scene, sol.theta, sol.weights
+    e_x = np.stack([np.ones_like(th), 0 * th, 0 * th])
+    e_t = np.stack([0 * th, np.cos(th), -np.sin(th)])
+    e_r = np.stack([0 * th, np.sin(th), np.cos(th)])
+    t1, t2, t3 = sol.traction
+    shear = (e_x * t1 + e_t * t2 / s.a) @ w
+    return {
+        "foundation": shear + (e_r * t3) @ w,
+        "shear": shear,
+        "edges": 2 * s.ell * s.h * np.array([0.0, s.tau_max, -s.tau0]),
+    }
+
+
+def measures(sol: Solution) -> dict[str, float]:
+    """Every number a figure table reports for one solved scene."""
+    return {
+        "total_displacement": sol.total(sol.displacement_squared),
+        "total_shear": sol.total(sol.shear_squared),
+        "total_stress": sol.total(sol.stress_squared),
+        "displacement_l2": sol.l2(sol.displacement_squared),
+        "shear_l2": sol.l2(sol.shear_squared),
+        "stress_l2": sol.l2(sol.stress_squared),
+        "displacement_l2_band": sol.l2(sol.displacement_squared, band=True),
+        "shear_l2_band": sol.l2(sol.shear_squared, band=True),
+        "stress_l2_band": sol.l2(sol.stress_squared, band=True),
+        "shear_resultant": float(np.linalg.norm(resultants(sol)["shear"])),
+        "limiting_fraction": sol.limiting_fraction,
+        "newton_iterations": sol.newton_iterations,
+        "active_set_updates": sol.active_set_iterations,
+        "residual": sol.residual,
+        "n_x": sol.shape[0],
+        "n_theta": sol.shape[1],
+        "n_r": sol.shape[2],
+    }
+
+
+def save_fields(sol: Solution, path: Path) -> None:
+    """The fields on ω̄ (r = a) of one scene as .npz, for the notebook."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    s = sol.scene
+    np.savez_compressed(
+        path,
+        x=sol.x, theta=sol.theta, u=sol.u, traction=sol.traction,
+        shear=np.sqrt(np.abs(sol.shear_squared)), stress=np.sqrt(np.abs(sol.stress_squared)),
+        displacement=np.sqrt(np.abs(sol.displacement_squared)), indicator=sol.indicator,
+        limiting=sol.limiting, multiplier=sol.multiplier, shape=np.array(sol.shape),
+        E_bar=s.E_bar, a0=s.a0, nu_F=s.nu_F,
+    )  # fmt: skip
+
+
+COLUMNS = {
+    "figure8": ("E_foundation", ["total_displacement", "total_shear", "displacement_l2",
+                                 "shear_l2", "displacement_l2_band", "shear_l2_band",
+                                 "shear_resultant"]),
+    "figure9": ("a0", ["total_displacement", "total_shear", "displacement_l2", "shear_l2",
+                       "displacement_l2_band", "shear_l2_band", "shear_resultant"]),
+    "figure10": ("a0", ["total_stress", "stress_l2", "stress_l2_band", "shear_resultant"]),
+}  # fmt: skip
+DIAGNOSTICS = ["limiting_fraction", "newton_iterations", "active_set_updates", "residual",
+               "n_x", "n_theta", "n_r"]  # fmt: skip
+
+
+def figure_table(cfg: dict, figure: str) -> pd.DataFrame:
+    """One row per scene of ``figure``: the scanned value, the figure's measures, and how they
+    were obtained (limiting fraction, iterations, residual, grid)."""
+    solver, grid = numerics(cfg)
+    todo = scenes(cfg, figure)  # all parameters validated before the first solve
+    solved = [(v, solve_scene(sc, grid_shape(sc, *grid), solver)) for v, sc in todo]
+    first, cols = COLUMNS[figure]
+    rows = [{first: v, **{k: measures(sol)[k] for k in cols + DIAGNOSTICS}} for v, sol in solved]
+    fields_dir = cfg["foundation"].get("fields_dir")
+    if fields_dir:  # only after every scene has converged
+        for v, sol in solved:
+            save_fields(sol, Path(fields_dir) / f"{figure}_{first}_{v:g}.npz")
+    return pd.DataFrame(rows)
+
+
+def figure8(cfg: dict) -> pd.DataFrame:
+    """Figure 8: total surface displacement and shear against Ē (a₀ = 1/4)."""
+    return figure_table(cfg, "figure8")
+
+
+def figure9(cfg: dict) -> pd.DataFrame:
+    """Figure 9: total surface displacement and shear against a₀ (Ē = 10)."""
+    return figure_table(cfg, "figure9")
+
+
+def figure10(cfg: dict) -> pd.DataFrame:
+    """Figure 10: total surface stress against a₀ (Ē = 10)."""
+    return figure_table(cfg, "figure10")
+
+
+def grid_study(cfg: dict) -> pd.DataFrame:
+    """One scene of each figure (the first of its scan) on every grid of
+    ``foundation.grid_study``; relative change of each measure to the next finer grid."""
+    solver, _ = numerics(cfg)
+    rows = []
+    for figure in ("figure8", "figure9", "figure10"):
+        scan = scenes(cfg, figure)  # Fig. 8: stiffest Ē; Fig. 9: thinnest; Fig. 10: middle a₀
+        value, scene = scan[{"figure8": -1, "figure9": 0, "figure10": len(scan) // 2}[figure]]
+        for n_x, n_theta in cfg["foundation"]["grid_study"]:
+            sol = solve_scene(scene, grid_shape(scene, n_x, n_theta), solver)
+            rows.append({"figure": figure, "value": value, "n_x_contact": n_x,
+                         "n_theta_contact": n_theta, "h_x": 2 * scene.ell / n_x,
+                         **measures(sol)})  # fmt: skip
+    table = pd.DataFrame(rows)
+    for col in ("displacement_l2", "shear_l2", "stress_l2", "displacement_l2_band",
+                "shear_l2_band", "stress_l2_band", "shear_resultant"):  # fmt: skip
+        nxt = table.groupby("figure")[col].shift(-1)
+        table[f"{col}_change"] = (nxt - table[col]).abs() / nxt.abs()
+    return table
+
+
+def observed_order(h: np.ndarray, values: np.ndarray) -> float:
+    """Order p from three grids: (v₁ − v₂)/(v₂ − v₃) = (h₁^p − h₂^p)/(h₂^p − h₃^p), solved by
+    bisection on p ∈ (0, 6); NaN if the differences change sign (no monotone convergence)."""
+    d1, d2 = values[0] - values[1], values[1] - values[2]
+    if d1 * d2 <= 0:
+        return math.nan
+    target = d1 / d2
+
+    def f(p):
+        return (h[0] ** p - h[1] ** p) / (h[1] ** p - h[2] ** p) - target
+
+    lo, hi = 1e-6, 6.0
+    if f(lo) * f(hi) > 0:
+        return math.nan
+    for _ in range(100):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if f(lo) * f(mid) > 0 else (lo, mid)
+    return (lo + hi) / 2
