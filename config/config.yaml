@@ -21,16 +21,34 @@ membrane:
     rho: 0.01             # mass density of the membrane (per unit area)
   numerics:
     variant: derived      # derived | printed (the component forms and (10) as printed)
-    friction: law8        # law8 (direction of the displacement, (8)) | kinetic (against v)
+    friction: kinetic     # kinetic (Coulomb: against the sliding velocity (0, V/psi2)) |
+                          # law8 (direction of the displacement, (8)); see paper/errata.md
     gauge: t0_corner      # t0_corner | t0_max | t0_mean | t0_centre: which u2 on dw_T0 is fixed
     gauge_offset: 0.0     # the value it is fixed to (the paper enforces u2|dw_T0 <= 0)
-    eps: 1.0e-6           # regularisation (6)-(7) (|u| ~ 1e-3); see the eps study in the notebook
+    eps: 1.0e-6           # regularisation (6)-(7) of law (8) (|u| ~ 1e-3); see the eps study
     balance: equations    # equations (balance row + slack) | none (discrete compatibility)
     symmetric: true       # solve on x1 in (0, l/2) with symmetry rows on x1 = l/2
-    grids: [[9, 13], [17, 25], [33, 49]]   # (n1, n2) sequence, spacing halved; the last is
-                                           # reported, all three give the Richardson error
+    grids: [[65, 13], [129, 25], [257, 49]]  # (n1, n2), spacing halved; x1 needs the finer
+                          # spacing (measured: x2 refinement moves nu_F by < 6e-5 beyond 13)
+    target_error: 1.0e-4  # refine further while the Richardson error exceeds this ...
+    max_refinements: 1    # ... or the last three grids are not asymptotic, at most this often
+    belt_at_c0: true      # c = 0 (kinetic, derived): the belt equation, which the 2-D solver
+                          # matches to its discretisation error (< 1e-5 measured)
     newton_tol: 1.0e-11   # Newton stops when |d nu_F| and max|dU|/max|U| fall below this
     max_iter: 30          # Newton iterations before it raises
+    reuse_factorisation: true  # chord steps with the stored LU while max|F| falls 10x a step
+  variants:               # results/variants/<name>/: overrides of `numerics` (same scans)
+    law8:                 # the paper's friction law (8); its singular direction at the gauge
+      friction: law8      # limits it to order 1-2: M's coarser sequence, no refinement
+      grids: [[9, 13], [17, 25], [33, 49]]
+      max_refinements: 0
+    printed:              # the component forms and relation (10) exactly as printed
+      variant: printed
+      grids: [[17, 7], [33, 13], [65, 25]]
+      max_refinements: 0
+  extension:              # "Extending that range yet further to c = -0.02 (not shown)": read
+    tau_max: 1.5          # as c = -0.2; values.csv rows extension_*
+    c_over_40: [-5, -6, -7, -8]
   paper_grid: [160, 250]  # the paper's grid (n1 x n2) for values.baseline_nu_F_paper_grid
   figure4:
     tau_max: [1.25, 1.30, 1.35, 1.40, 1.45, 1.50, 1.55, 1.60, 1.65, 1.70, 1.75, 1.80, 1.85,

@@ -5,8 +5,11 @@ T(−π/2) = τ0 (closed form from SymPy's dsolve; ν_F by a bracketing root-fin
 
 from __future__ import annotations
 
+import hashlib
 import math
+import os
 from functools import cache
+from pathlib import Path
 
 import numpy as np
 import sympy as sp
@@ -19,16 +22,34 @@ NU_F_MAX = 50.0  # upper end of the bracket searched for ν_F
 XTOL = 1e-14
 
 
+CACHE = Path(__file__).resolve().parent.parent / ".cache" / "belt"  # gitignored
+
+
+def _cached(name, build):
+    """SymPy expression ``build()`` (slow: dsolve), cached as srepr text under .cache/belt/
+    keyed by the SHA-256 of derivations/belt.py (a stale or missing file is rebuilt)."""
+    sha = hashlib.sha256(Path(dbelt.__file__).read_bytes()).hexdigest()[:16]
+    path = CACHE / f"{name}-{sha}.txt"
+    if path.exists():
+        return sp.sympify(path.read_text(), locals=vars(sp))
+    expr = build()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(f".{os.getpid()}.tmp")
+    tmp.write_text(sp.srepr(expr))
+    tmp.replace(path)
+    return expr
+
+
 @cache
 def _end_tension():
     args = (dbelt.nu_F, dbelt.tau0, dbelt.r0, dbelt.rho, dbelt.g, dbelt.V)
-    return sp.lambdify(args, dbelt.end_tension(), "math")
+    return sp.lambdify(args, _cached("end_tension", dbelt.end_tension), "math")
 
 
 @cache
 def _tension():
     args = (dbelt.theta, dbelt.nu_F, dbelt.tau0, dbelt.r0, dbelt.rho, dbelt.g, dbelt.V)
-    return sp.lambdify(args, dbelt.belt_tension(), "numpy")
+    return sp.lambdify(args, _cached("belt_tension", dbelt.belt_tension), "numpy")
 
 
 def check_belt(tau0, tau_max, r0, rho, g, V):

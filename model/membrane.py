@@ -48,6 +48,7 @@ GAUGES = ("t0_max", "t0_mean", "t0_centre", "t0_corner")
 FRICTIONS = ("law8", "kinetic")
 VARIANTS = ("derived", "printed")
 BALANCES = ("equations", "none")
+CHORD_RATE = 0.1  # a stored factorisation is reused while max|F| falls at least this fast
 
 
 class NewtonError(RuntimeError):
@@ -106,7 +107,7 @@ class Numerics:
     n1: int = 17  # nodes across x¹ ∈ (0, l) (full width; the half grid has (n1 + 1)/2)
     n2: int = 25  # nodes along x² ∈ (−π/2, 0)
     variant: str = "derived"
-    friction: str = "law8"
+    friction: str = "kinetic"
     gauge: str = "t0_corner"
     gauge_offset: float = 0.0
     eps: float = 1e-6
@@ -114,6 +115,7 @@ class Numerics:
     symmetric: bool = True
     newton_tol: float = 1e-11  # on |Δν_F| and on max|ΔU| / max|U|
     max_iter: int = 30
+    reuse_factorisation: bool = True  # chord steps with the stored LU while they contract
 
     def check(self) -> Numerics:
         for name, value, allowed in (
@@ -131,6 +133,11 @@ class Numerics:
             )
         if self.symmetric and int(self.n1) % 2 == 0:
             raise ParameterError(f"n1 = {self.n1} must be odd to put a node on x1 = l/2")
+        if self.symmetric and (int(self.n1) + 1) // 2 < MIN_N2 - 1:
+            raise ParameterError(
+                f"n1 = {self.n1}: the half grid has {(int(self.n1) + 1) // 2} nodes across; "
+                f"second-order one-sided stencils need at least {MIN_N2 - 1} (n1 >= 7)"
+            )
         require_positive("eps", self.eps)
         require_positive("newton_tol", self.newton_tol)
         return self
@@ -188,6 +195,11 @@ class MembraneProblem:
     def __init__(self, scene: Scene, numerics: Numerics):
         self.scene = scene.check()
         self.num = numerics.check()
+        if not self.num.symmetric and self.num.friction == "kinetic" and scene.c == 0:
+            raise ParameterError(
+                "full width, kinetic friction, c = 0: the axial translation u1 = const is a "
+                "rigid motion no row fixes (law (8) fixes it weakly); use symmetric: true"
+            )
         self.module = equations_module(self.num.variant, self.num.friction)
         n1 = (self.num.n1 + 1) // 2 if self.num.symmetric else self.num.n1
         upper1 = scene.l / 2 if self.num.symmetric else scene.l
@@ -397,8 +409,12 @@ class MembraneProblem:
         return X + dX
 
     def _newton(self, X) -> Solution:
+        """Newton's method; with ``numerics.reuse_factorisation`` the LU factors of the
+        Jacobian are kept while each step lowers max|F| by at least ``CHORD_RATE`` (chord
+        steps, one solve with the stored factors), and recomputed otherwise."""
         n = self.op.size
         history, nus = [], []
+        lu = None
         for _ in range(self.num.max_iter):
             F = self.full_residual(X)
             history.append(float(np.max(np.abs(F))))
@@ -407,8 +423,12 @@ class MembraneProblem:
                 raise NewtonError("non-finite residual", history)
             if len(history) > 3 and history[-1] > 1e6 * min(history):
                 raise NewtonError("Newton diverged", history)
-            dX = spla.spsolve(self.full_jacobian(X), -F)
-            X = self._damped(X, dX, history[-1])
+            fresh = (lu is None or not self.num.reuse_factorisation
+                     or history[-1] > CHORD_RATE * history[-2])
+            if fresh:
+                lu = spla.splu(self.full_jacobian(X))
+            dX = lu.solve(-F)
+            X = self._damped(X, dX, history[-1]) if fresh else X + dX
             dU = np.max(np.abs(dX[:n])) / max(np.max(np.abs(X[:n])), 1e-300)
             if abs(dX[n]) < self.num.newton_tol and dU < self.num.newton_tol:
                 F = self.full_residual(X)

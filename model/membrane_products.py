@@ -1,9 +1,21 @@
 """Section 2.3 products: Figures 4–7, the quoted values and the sensitivity study, from the
-`membrane` block of the configuration. Every ν_F is the value on the finest grid of the
-sequence ``numerics.grids`` (each solve seeded by the previous grid's solution), with the
-Richardson error estimate |ν_h − ν_2h| / (2^p − 1), p the order observed on the last three
-grids (clipped to [0.5, 4]; p = 2 assumed when only two grids are given; when the differences
-change sign, the largest difference, with order reported as 0).
+`membrane` block of the configuration.
+
+Each 2-D ν_F comes from the grid sequence ``numerics.grids`` (spacing halved in both directions),
+extended by further halvings (at most ``numerics.max_refinements``) while the Richardson error
+estimate exceeds ``numerics.target_error``, or the last three grids are not in the asymptotic
+range and their last difference exceeds a tenth of the target; the reported value is the
+finest grid's, with the Richardson estimate |ν_h − ν_2h| / (2^p − 1), p the order observed
+on the last three grids (see `richardson`).
+Scenes of a scan are solved in order: the coarsest grid's Newton iteration is seeded by the
+previous scene's solution (continuation in τ_max, ϱ, c), every finer grid's by the coarser
+grid's solution (interpolated; measured to need fewer iterations than the neighbour scene).
+
+With the kinetic friction reading, the derived variant and ``numerics.belt_at_c0``, a scene
+with c = 0 is answered by the belt equation (`model.belt`): the 2-D problem on the cylinder
+reduces to it exactly (f³ and the friction depend on τ^22 only), and the 2-D solver agrees
+with it to its discretisation error (tests/test_membrane_solver.py). The ``how`` column says
+which method answered each row.
 """
 
 from __future__ import annotations
@@ -14,11 +26,13 @@ from dataclasses import dataclass, replace
 import numpy as np
 import pandas as pd
 
-from model.belt import belt_nu_F, capstan_nu_F
-from model.membrane import Numerics, Scene, solve
+from model.belt import XTOL, belt_nu_F, capstan_nu_F
+from model.membrane import Numerics, Scene, refine, solve
 from model.validation import ParameterError
 
 P_MIN, P_MAX = 0.5, 4.0
+ASYMPTOTIC = (1.5, 2.5)  # observed orders accepted as the asymptotic range of a 2nd-order scheme
+NUMERICS_ONLY = ("grids", "belt_at_c0", "target_error", "max_refinements")
 
 
 @dataclass(frozen=True)
@@ -30,22 +44,48 @@ class GridResult:
     order: float
     values: tuple  # ν_F per grid
     grids: tuple  # (n1, n2) per grid
+    asymptotic: bool = True
+    how: str = ""
+    solutions: tuple = ()
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The numerics of a product: solver settings, grid sequence, refinement and belt use."""
+
+    numerics: Numerics
+    grids: tuple
+    belt_at_c0: bool
+    target_error: float
+    max_refinements: int
+
+    def uses_belt(self, scene: Scene) -> bool:
+        return (self.belt_at_c0 and scene.c == 0 and self.numerics.friction == "kinetic"
+                and self.numerics.variant == "derived")
 
 
 def scene_from(cfg: dict, **overrides) -> Scene:
     return Scene(**{**cfg["membrane"]["scene"], **overrides}).check()
 
 
-def numerics_from(cfg: dict, **overrides) -> tuple[Numerics, list]:
+def plan_from(cfg: dict, **overrides) -> Plan:
     num = dict(cfg["membrane"]["numerics"])
-    grids = [tuple(int(n) for n in g) for g in num.pop("grids")]
-    if len(grids) < 2:
-        raise ParameterError("membrane.numerics.grids needs at least two grids for an error")
+    extra = {k: num.pop(k) for k in NUMERICS_ONLY if k in num}
+    grids = tuple(tuple(int(n) for n in g) for g in extra.get("grids", ()))
+    if len(grids) < 3:
+        raise ParameterError("membrane.numerics.grids needs at least three grids (Richardson "
+                             "error with an observed order)")
     num.update(overrides)
     numerics = Numerics(n1=grids[0][0], n2=grids[0][1], **num).check()
     for g in grids:
         replace(numerics, n1=g[0], n2=g[1]).check()
-    return numerics, grids
+    target = float(extra.get("target_error", 0.0))
+    if target < 0:
+        raise ParameterError(f"membrane.numerics.target_error = {target} must be >= 0")
+    refinements = int(extra.get("max_refinements", 0))
+    if refinements < 0:
+        raise ParameterError(f"membrane.numerics.max_refinements = {refinements} must be >= 0")
+    return Plan(numerics, grids, bool(extra.get("belt_at_c0", False)), target, refinements)
 
 
 def richardson(values) -> tuple[float, float]:
@@ -63,23 +103,66 @@ def richardson(values) -> tuple[float, float]:
     return abs(d[-1]) / (2**p - 1), p
 
 
-def nu_F_on_grids(scene: Scene, numerics: Numerics, grids) -> GridResult:
-    """Solve on every grid of the sequence (coarse to fine), return ν_F with its error."""
-    previous, values = None, []
-    for n1, n2 in grids:
-        previous = solve(scene, replace(numerics, n1=n1, n2=n2), initial=previous)
-        values.append(previous.nu_F)
+def in_asymptotic_range(values) -> bool:
+    """The last two differences have one sign and their ratio gives an order in ASYMPTOTIC."""
+    d = np.diff(np.asarray(values[-3:], dtype=float))
+    if len(d) < 2 or d[-1] == 0 or d[-1] * d[-2] < 0:
+        return len(d) >= 2 and d[-1] == 0 == d[-2]
+    p = math.log2(abs(d[-2] / d[-1]))
+    return ASYMPTOTIC[0] <= p <= ASYMPTOTIC[1]
+
+
+def _grid_text(grids) -> str:
+    return " -> ".join(f"{a}x{b}" for a, b in grids)
+
+
+def nu_F_on_grids(scene: Scene, plan: Plan, seeds=()) -> GridResult:
+    """Solve on every grid of the plan (coarse to fine, refining further while the error
+    estimate is above the target or the sequence is not asymptotic); ``seeds``: a previous
+    scene's solutions (the first seeds the coarsest grid's Newton iteration)."""
+    grids = list(plan.grids)
+    sols, values = [], []
+    i = 0
+    while i < len(grids):
+        num = replace(plan.numerics, n1=grids[i][0], n2=grids[i][1])
+        seed = sols[-1] if sols else (seeds[0] if seeds else None)
+        sols.append(solve(scene, num, initial=seed))
+        values.append(sols[-1].nu_F)
+        i += 1
+        if i == len(grids) and len(grids) < len(plan.grids) + plan.max_refinements:
+            err, _ = richardson(values)
+            unsettled = not in_asymptotic_range(values) and abs(values[-1] - values[-2]) > (
+                plan.target_error / 10)
+            if err > plan.target_error or unsettled:
+                finer = refine(num)
+                grids.append((finer.n1, finer.n2))
     err, p = richardson(values)
-    return GridResult(values[-1], err, p, tuple(values), tuple(grids))
+    asym = in_asymptotic_range(values)
+    how = (f"2-D solver, {plan.numerics.variant}, {plan.numerics.friction} friction, grids "
+           f"{_grid_text(grids)}, Richardson order {p:.2f}"
+           + ("" if asym else " (NOT in the asymptotic range)"))
+    return GridResult(values[-1], err, p, tuple(values), tuple(grids), asym, how, tuple(sols))
+
+
+def answer(scene: Scene, plan: Plan, seeds=()) -> GridResult:
+    """ν_F of one scene: the belt equation where `Plan.uses_belt`, else `nu_F_on_grids`."""
+    if plan.uses_belt(scene):
+        return GridResult(_belt(scene), XTOL, 0.0, (), (), True,
+                          "belt equation (c = 0, kinetic friction; exact 1-D reduction), "
+                          f"Brent root-find to {XTOL:g}", seeds)
+    return nu_F_on_grids(scene, plan, seeds)
 
 
 def _scan(cfg, rows) -> pd.DataFrame:
-    numerics, grids = numerics_from(cfg)
-    out = []
+    plan = plan_from(cfg)
+    out, seeds = [], ()
     for extra, scene_kw in rows:
-        r = nu_F_on_grids(scene_from(cfg, **scene_kw), numerics, grids)
+        r = answer(scene_from(cfg, **scene_kw), plan, seeds)
+        seeds = r.solutions
         out.append({**extra, "nu_F": r.nu_F, "nu_F_error": r.nu_F_error,
-                    "observed_order": r.order})
+                    "observed_order": r.order, "asymptotic": r.asymptotic,
+                    "finest_grid": f"{r.grids[-1][0]}x{r.grids[-1][1]}" if r.grids else "",
+                    "how": r.how})
     return pd.DataFrame(out)
 
 
@@ -128,28 +211,47 @@ def sensitivity(cfg: dict) -> pd.DataFrame:
     return _scan(cfg, rows)
 
 
+def variant_config(cfg: dict, variant: str) -> dict:
+    """The configuration with ``membrane.variants[variant]`` merged into the numerics (the
+    workflow's results/variants/<variant>/ products use exactly this)."""
+    m = cfg["membrane"]
+    if variant not in m.get("variants", {}):
+        raise ParameterError(f"membrane.variants has no {variant!r}: {sorted(m['variants'])}")
+    numerics = {**m["numerics"], **m["variants"][variant]}
+    return {**cfg, "membrane": {**m, "numerics": numerics}}
+
+
+def _row(name, r: GridResult):
+    return (name, r.nu_F, r.nu_F_error, _grid_text(r.grids) or "closed form", r.how)
+
+
 def values(cfg: dict) -> pd.DataFrame:
-    """Every number Section 2.3 quotes, reproduced: name, value, error, grid, how obtained."""
+    """Every number Section 2.3 quotes, reproduced: name, value, error, grid, how obtained;
+    and the c < −4/40 extension of Figure 7 the text mentions (at τ_max of ``extension``)."""
+    m = cfg["membrane"]
     scene = scene_from(cfg)
-    numerics, grids = numerics_from(cfg)
-    base = nu_F_on_grids(scene, numerics, grids)
-    grid_txt = " -> ".join(f"{a}x{b}" for a, b in grids)
-    p1, p2 = (int(n) for n in cfg["membrane"]["paper_grid"])
-    n1 = p1 + 1 if numerics.symmetric and p1 % 2 == 0 else p1
-    paper = nu_F_on_grids(scene, numerics, [((n1 + 1) // 2, (p2 + 1) // 2), (n1, p2)])
-    kinetic = nu_F_on_grids(scene, replace(numerics, friction="kinetic"), grids)
-    rows = [
-        ("baseline_nu_F", base.nu_F, base.nu_F_error, grid_txt,
-         f"2-D solver, Richardson error, observed order {base.order:.2f}"),
-        ("baseline_nu_F_paper_grid", paper.nu_F, paper.nu_F_error, f"{n1}x{p2}",
-         f"2-D solver on the paper's {p1}x{p2} grid ({n1} for a node on x1 = l/2); error from "
-         f"the {(n1 + 1) // 2}x{(p2 + 1) // 2} grid with order 2 assumed"),
-        ("baseline_nu_F_kinetic", kinetic.nu_F, kinetic.nu_F_error, grid_txt,
-         f"kinetic friction reading, observed order {kinetic.order:.2f}"),
-        ("baseline_nu_F_belt", _belt(scene), 0.0, "closed form",
-         "c = 0 belt equation, Brent root-find to 1e-14"),
-        ("baseline_nu_F_capstan", capstan_nu_F(scene.tau_max, scene.tau0), 0.0, "closed form",
-         "capstan (1): ln(tau_max/tau0)/(pi/2); the paper gives 0.258"),
-        ("baseline_nu_F_paper", 0.195, 0.0005, "160x250", "as printed in Section 2.3"),
-    ]
+    plan = plan_from(cfg)
+    rows = [_row("baseline_nu_F", nu_F_on_grids(scene, plan))]
+    p1, p2 = (int(n) for n in m["paper_grid"])
+    n1 = p1 + 1 if plan.numerics.symmetric and p1 % 2 == 0 else p1
+    paper_grids = ((n1 - 1) // 4 + 1, (p2 - 1) // 4 + 1), ((n1 - 1) // 2 + 1, (p2 - 1) // 2 + 1)
+    paper = nu_F_on_grids(scene, replace(plan, grids=paper_grids + ((n1, p2),),
+                                         max_refinements=0))
+    rows.append(_row("baseline_nu_F_paper_grid", paper))
+    rows[-1] = rows[-1][:4] + (f"{paper.how}; the paper's {p1}x{p2} grid ({n1} nodes across "
+                                "for one on x1 = l/2; coarser grids' spacing ratio ~2)",)
+    for variant in m.get("variants", {}):
+        r = nu_F_on_grids(scene, plan_from(variant_config(cfg, variant)))
+        rows.append(_row(f"baseline_nu_F_{variant}", r))
+    rows.append(("baseline_nu_F_belt", _belt(scene), XTOL, "closed form",
+                 f"c = 0 belt equation (derivations/belt.py), Brent root-find to {XTOL:g}"))
+    rows.append(("baseline_nu_F_capstan", capstan_nu_F(scene.tau_max, scene.tau0), 0.0,
+                 "closed form", "capstan (1): ln(tau_max/tau0)/(pi/2); the paper gives 0.258"))
+    rows.append(("baseline_nu_F_paper", 0.195, 0.0005, "160x250", "as printed in Section 2.3"))
+    ext = m["extension"]
+    seeds = ()
+    for k in ext["c_over_40"]:
+        r = answer(scene_from(cfg, tau_max=ext["tau_max"], c=k / 40), plan, seeds)
+        seeds = r.solutions
+        rows.append(_row(f"extension_nu_F_tau{ext['tau_max']:g}_c{k}/40", r))
     return pd.DataFrame(rows, columns=["name", "value", "error", "grid", "how"])

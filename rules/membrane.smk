@@ -1,9 +1,19 @@
 # Section 2.3: the membrane on a rigid surface of revolution, Figures 4-7, the quoted values
 # and the sensitivity study (engineer M). One data rule and one drawing rule per product,
-# through the wildcard {name}.
+# through the wildcard {name}; the same for each variant of membrane.variants (the numerics
+# overrides merged by model.membrane_products.variant_config) into results/variants/<v>/.
 
 MEMBRANE_PRODUCTS = ["figure4", "figure5", "figure6", "figure7", "values", "sensitivity"]
 MEMBRANE_FIGURES = ["figure4", "figure5", "figure6", "figure7", "sensitivity"]
+MEMBRANE_SCANS = ["figure4", "figure5", "figure6", "figure7", "sensitivity"]
+MEMBRANE_VARIANTS = sorted(config["membrane"]["variants"])
+
+
+def membrane_variant_json(wildcards):
+    """The membrane section with the variant's numerics overrides (as variant_config)."""
+    from model.membrane_products import variant_config
+
+    return json.dumps(variant_config(config, wildcards.variant), sort_keys=True)
 MEMBRANE_CODE = [
     "model/__main__.py",
     "model/products.py",
@@ -15,10 +25,6 @@ MEMBRANE_CODE = [
     "model/membrane_products.py",
     "derivations/belt.py",
     "derivations/jet.py",
-    "derivations/codegen.py",
-    "derivations/surface.py",
-    "derivations/membrane.py",
-    "derivations/membrane_kinetic.py",
     "model/generated/membrane_derived_regularised.py",
     "model/generated/membrane_printed_regularised.py",
     "model/generated/membrane_derived_kinetic.py",
@@ -47,6 +53,49 @@ rule membrane_data:
         "2> {log}"
 
 
+rule membrane_variant_data:
+    input:
+        code=MEMBRANE_CODE,
+    params:
+        cfg=membrane_variant_json,
+    output:
+        "results/variants/{variant}/{name}.csv",
+    wildcard_constraints:
+        name="|".join(MEMBRANE_SCANS),
+        variant="|".join(MEMBRANE_VARIANTS),
+    log:
+        "logs/variants/{variant}/{name}.log",
+    conda:
+        "../envs/paper.yaml"
+    threads: 1
+    resources:
+        mem_mb=2000,
+    shell:
+        "python -m model run {wildcards.name} --config-json '{params.cfg}' --out {output} "
+        "2> {log}"
+
+
+rule membrane_variant_figure:
+    input:
+        data="results/variants/{variant}/{name}.csv",
+        code=["figures/{name}.py", "figures/figure5.py", "figures/style.py"],
+    output:
+        png="results/variants/{variant}/{name}.png",
+        pdf="results/variants/{variant}/{name}.pdf",
+    wildcard_constraints:
+        name="|".join(MEMBRANE_FIGURES),
+        variant="|".join(MEMBRANE_VARIANTS),
+    log:
+        "logs/variants/{variant}/{name}_figure.log",
+    conda:
+        "../envs/paper.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+    shell:
+        "python -m figures.{wildcards.name} {input.data} {output.png} {output.pdf} 2> {log}"
+
+
 rule membrane_figure:
     input:
         data="results/{name}.csv",
@@ -69,3 +118,9 @@ rule membrane_figure:
 
 PAPER_OUTPUTS += [f"results/{n}.csv" for n in MEMBRANE_PRODUCTS]
 PAPER_OUTPUTS += [f"results/{n}.{ext}" for n in MEMBRANE_FIGURES for ext in ("png", "pdf")]
+PAPER_OUTPUTS += [
+    f"results/variants/{v}/{n}.{ext}"
+    for v in MEMBRANE_VARIANTS
+    for n in MEMBRANE_FIGURES
+    for ext in ("csv", "png", "pdf")
+]

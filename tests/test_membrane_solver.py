@@ -16,12 +16,14 @@ from model.validation import ParameterError
 
 warnings.filterwarnings("ignore", message="divide by zero", category=RuntimeWarning)
 BASE = Scene()
-COARSE = Numerics(n1=17, n2=25)
+COARSE = Numerics(n1=17, n2=25)  # the default friction: kinetic
 MEDIUM = Numerics(n1=33, n2=49)
+LAW8 = replace(COARSE, friction="law8")
 
 
-def test_newton_converges_quadratically():
-    sol = solve(BASE, MEDIUM)
+@pytest.mark.parametrize("friction", ["kinetic", "law8"])
+def test_newton_converges_quadratically(friction):
+    sol = solve(BASE, replace(MEDIUM, friction=friction, reuse_factorisation=False))
     r = sol.history
     assert r[-1] < 1e-10
     # residual r_{k+1} <= C r_k^2 over the last contracting steps (C measured ~ 1e2..1e5)
@@ -29,8 +31,9 @@ def test_newton_converges_quadratically():
     assert r[k + 1] < 1e6 * r[k] ** 2 and r[k + 1] < 1e-3 * r[k], r
 
 
-def test_jacobian_matches_finite_differences():
-    prob = MembraneProblem(BASE, COARSE)
+@pytest.mark.parametrize("friction", ["kinetic", "law8"])
+def test_jacobian_matches_finite_differences(friction):
+    prob = MembraneProblem(replace(BASE, c=0.1), replace(COARSE, friction=friction))
     sol = prob.solve()
     X = np.concatenate([sol.U, [sol.nu_F, sol.slack]])
     rng = np.random.default_rng(1)
@@ -62,7 +65,7 @@ def test_law8_with_zero_poisson_ratio_tends_to_the_belt_equation():
     """ν = 0: u¹ ≡ 0 and law (8) points along x²; first-order convergence (the friction
     direction jumps on ∂ω_T0 where u² = 0) toward the belt value."""
     scene = replace(BASE, nu=0.0)
-    a, b = (solve(scene, n).nu_F for n in (COARSE, MEDIUM))
+    a, b = (solve(scene, replace(n, friction="law8")).nu_F for n in (COARSE, MEDIUM))
     belt = belt_nu_F(1.5, rho=0.01, V=0.01, g=9.81)
     assert abs(b - belt) < abs(a - belt) < 5e-3
     assert abs(b - belt) < 2.5e-3
@@ -76,14 +79,18 @@ def test_rho_zero_gives_capstan():
     assert abs(b - capstan) < 5e-5 and abs(a - capstan) / abs(b - capstan) > 3.0
 
 
-def test_solution_symmetric_about_midline_and_half_grid_agrees():
-    full = solve(BASE, replace(COARSE, symmetric=False))
+@pytest.mark.parametrize("friction, c", [("law8", 0.0), ("kinetic", 0.1)])
+def test_solution_symmetric_about_midline_and_half_grid_agrees(friction, c):
+    scene = replace(BASE, c=c)
+    full = solve(scene, replace(COARSE, symmetric=False, friction=friction))
     u1, u2 = full.u1, full.u2
     scale = np.max(np.abs(u2))
     assert np.max(np.abs(u1 + u1[::-1, :])) < 1e-8 * scale
     assert np.max(np.abs(u2 - u2[::-1, :])) < 1e-8 * scale
-    half = solve(BASE, COARSE)
-    assert abs(full.nu_F - half.nu_F) < 2e-3  # both O(h) from the limit; same grid spacing
+    half = solve(scene, replace(COARSE, friction=friction))
+    # same spacing; the half grid's one-sided symmetry rows differ at O(h^2) (law (8): its
+    # O(h) error at the gauge dominates)
+    assert abs(full.nu_F - half.nu_F) < (2e-3 if friction == "law8" else 1e-6)
 
 
 def test_global_moment_balance_holds_to_discretisation_accuracy():
@@ -104,14 +111,14 @@ def test_slack_vanishes_under_refinement():
 
 
 def test_nu_F_independent_of_eps():
-    a = solve(BASE, replace(COARSE, eps=1e-7)).nu_F
-    b = solve(BASE, replace(COARSE, eps=1e-11)).nu_F
+    a = solve(BASE, replace(LAW8, eps=1e-7)).nu_F
+    b = solve(BASE, replace(LAW8, eps=1e-11)).nu_F
     assert abs(a - b) < 1e-10
 
 
 def test_gauge_dependence_is_monotone_and_kinetic_limit():
     """ν_F falls as the rigid rotation lifts u² on ∂ω_T0; a large lift gives the kinetic value."""
-    nus = [solve(BASE, replace(COARSE, gauge="t0_mean", gauge_offset=o)).nu_F
+    nus = [solve(BASE, replace(LAW8, gauge="t0_mean", gauge_offset=o)).nu_F
            for o in (-1e-4, 0.0, 1e-4, 1e-2)]
     assert all(a > b for a, b in zip(nus, nus[1:], strict=False))
     kinetic = solve(BASE, replace(COARSE, friction="kinetic")).nu_F
@@ -120,8 +127,17 @@ def test_gauge_dependence_is_monotone_and_kinetic_limit():
 
 @pytest.mark.parametrize("gauge", ["t0_max", "t0_corner"])
 def test_gauge_keeps_u2_nonpositive_on_T0_for_barrel_shapes(gauge):
-    sol = solve(replace(BASE, c=0.1), replace(COARSE, gauge=gauge))
+    sol = solve(replace(BASE, c=0.1), replace(LAW8, gauge=gauge))
     assert np.max(sol.u2[:, 0]) <= 1e-15 * np.max(np.abs(sol.u2))
+
+
+@pytest.mark.parametrize("c", [0.0, 0.1, -0.1])
+def test_kinetic_reading_is_gauge_independent(c):
+    """Friction against the velocity does not see the rigid rotation: ν_F is the same to
+    round-off whatever value u² is fixed to on ∂ω_T0 (law (8): see the test above)."""
+    nus = [solve(replace(BASE, c=c), replace(COARSE, gauge="t0_mean", gauge_offset=o)).nu_F
+           for o in (-1e-3, 0.0, 1e-3)]
+    assert max(nus) - min(nus) < 1e-12
 
 
 def _manufactured_error(n1, n2):
@@ -130,7 +146,8 @@ def _manufactured_error(n1, n2):
     x1, x2 = sp.symbols("x1 x2")
     u1s = 2e-4 * sp.sin(2 * sp.pi * x1) * (1 + x2)
     u2s = 1e-3 * (2 + x2 + 0.3 * sp.cos(2 * sp.pi * x1) * sp.sin(x2))
-    prob = MembraneProblem(replace(BASE, c=0.1), Numerics(n1=n1, n2=n2, balance="none"))
+    prob = MembraneProblem(replace(BASE, c=0.1), Numerics(n1=n1, n2=n2, balance="none",
+                                                          friction="law8"))
     g = prob.grid
     X1, X2 = g.coords
     jets = {}
@@ -182,6 +199,8 @@ def test_manufactured_solution_second_order_with_boundary_and_symmetry_rows():
         ({}, dict(n1=3, n2=25)),
         ({}, dict(n1=16, n2=25)),
         ({}, dict(gauge="none")),
+        ({}, dict(n1=5, n2=25)),
+        ({}, dict(symmetric=False)),  # kinetic at c = 0: the axial translation is free
     ],
 )
 def test_bad_parameters_raise_before_any_solve(scene, numerics):
@@ -193,3 +212,23 @@ def test_newton_failure_raises_with_history():
     with pytest.raises(NewtonError) as info:
         solve(BASE, replace(COARSE, max_iter=2))
     assert len(info.value.history) == 2
+
+
+@pytest.mark.parametrize(
+    "tau_max, rho, nu, V",
+    [(1.25, 0.01, 0.25, 0.01), (2.0, 0.03, 0.25, 0.01), (2.0, 0.01, 0.45, 0.01),
+     (2.0, 0.01, 0.25, 1.0)],
+)
+def test_belt_equation_answers_c0_scenes_within_the_2d_error(tau_max, rho, nu, V):
+    """Why `belt_at_c0` may answer c = 0 scenes (kinetic, derived): the 2-D solver's ν_F on a
+    grid sequence agrees with the belt equation to well below the 1e-4 target and to within
+    its own Richardson error estimate (measured: the extrapolated 2-D value matches to 2e-7;
+    u¹ = x¹ f(x²) makes x¹ non-trivial, so the grid refines both directions)."""
+    from model.membrane_products import Plan, nu_F_on_grids
+
+    scene = replace(BASE, tau_max=tau_max, rho=rho, nu=nu, V=V)
+    plan = Plan(Numerics(n1=17, n2=25), ((17, 25), (33, 49), (65, 97)), False, 0.0, 0)
+    r = nu_F_on_grids(scene, plan)
+    belt = belt_nu_F(tau_max, rho=rho, V=V, g=9.81)
+    assert abs(r.nu_F - belt) < 2e-5
+    assert abs(r.nu_F - belt) < 1.2 * r.nu_F_error + 1e-7, (r.values, belt)
