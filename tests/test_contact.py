@@ -1,0 +1,147 @@
+"""The shell-membrane on the foundation with the friction condition of Hypothesis 1
+(Section 3): the reduced solve on ω against the monolithic 3-D solve, the x → −x symmetry,
+the friction condition and the bonded/limiting map, global equilibrium, failure modes."""
+
+import copy
+import json
+
+import numpy as np
+import pytest
+import yaml
+
+from model import __main__ as cli
+from model.contact import ContactSolver, ConvergenceError, local_to_full, monolithic_solve
+from model.foundation import Scene, grid_shape
+from model.foundation_results import resultants
+
+PAPER = dict(E_bar=10.0, nu_bar=0.0, a0=0.25, a=1.0, L=0.5, ell=0.25, h=1e-3, E=1e3, nu=0.25,
+             nu_F=1.0, tau0=1.0, tau_max=2.0)  # fmt: skip
+SOLVER = dict(newton_rtol=1e-10, newton_max_iterations=40, friction_rtol=1e-10,
+              band_fraction=0.25, x_symmetric=False)  # fmt: skip
+SHAPE = (9, 16, 6)  # ω̄: 5 × 5 nodes
+
+
+def solve(scene=None, shape=SHAPE, **solver):
+    solver_obj = ContactSolver(scene or Scene(**PAPER), shape, {**SOLVER, **solver})
+    return solver_obj, solver_obj.solve()
+
+
+@pytest.fixture(scope="module")
+def limiting_full():
+    """The paper's scene (ν_F = 1) on a small grid, full (non-symmetric) solve."""
+    return solve()
+
+
+def test_reduced_solve_equals_monolithic_solve(limiting_full):
+    """The reduced problem on ω (θ-DFT responses, Schur complement) gives the solution of
+    Newton on the assembled 3-D system with the same limiting map, to round-off."""
+    solver, sol = limiting_full
+    assert sol.limiting.any() and not sol.limiting.all()
+    U = monolithic_solve(sol.scene, SHAPE, SOLVER, sol.limiting)
+    cols = local_to_full(solver.grid)
+    surface = cols[: solver.grid.size][solver.grid.surface]
+    n = solver.grid.full.size
+    u = np.stack([U[k * n + surface] for k in range(3)])
+    rel = np.abs(u - sol.u).max() / np.abs(u).max()
+    assert rel < 1e-11, f"reduced and monolithic solutions differ by {rel:.3g}"
+
+
+def test_solution_has_the_x_symmetry(limiting_full):
+    """u¹ is odd and u², u³ even in x (full solve, no symmetry imposed)."""
+    solver, sol = limiting_full
+    nx, nt = solver.grid.ix.size, solver.grid.jt.size
+    u = sol.u.reshape(3, nx, nt)
+    scale = np.abs(u).max()
+    for k, sign in ((0, -1.0), (1, 1.0), (2, 1.0)):
+        err = np.abs(u[k] - sign * u[k, ::-1]).max() / scale
+        assert err < 1e-10, f"u{k + 1}(-x) != {sign:+.0f} u{k + 1}(x): {err:.3g}"
+    assert np.array_equal(sol.limiting.reshape(nx, nt), sol.limiting.reshape(nx, nt)[::-1])
+
+
+def test_symmetric_solve_equals_full_solve(limiting_full):
+    _, full = limiting_full
+    _, sym = solve(x_symmetric=True)
+    assert np.array_equal(sym.limiting, full.limiting)
+    rel = np.abs(sym.u - full.u).max() / np.abs(full.u).max()
+    assert rel < 1e-11, f"symmetric and full solves differ by {rel:.3g}"
+
+
+def test_friction_condition_holds_after_convergence(limiting_full):
+    """g = 2ν_F u³ + (u_α u^α)^{1/2} ≤ 0 at every node of ω̄; g = 0 on the limiting set to
+    Newton tolerance; its multiplier λ ≥ 0; the map is where the condition says: limiting
+    exactly where g = 0 (to tolerance), bonded where g < 0."""
+    _, sol = limiting_full
+    tol = 1e-10 * np.abs(sol.u).max()
+    g = sol.indicator
+    assert g.max() <= tol, f"friction condition violated: max g = {g.max():.3g}"
+    assert np.abs(g[sol.limiting]).max() <= tol
+    assert (sol.multiplier[sol.limiting] >= 0).all()
+    assert (g[~sol.limiting] < -tol).all(), "a bonded node sits on the limit g = 0"
+    assert 0 < sol.limiting_fraction < 1
+    assert sol.residual < 1e-10, f"shell rows not solved: relative residual {sol.residual:.3g}"
+
+
+def test_limiting_zone_starts_at_the_pulled_edge(limiting_full):
+    """Slip starts where the shell is pulled hardest: the edge θ = 0 (τ_max) is at limiting
+    equilibrium, the middle of ω is bonded."""
+    solver, sol = limiting_full
+    nx, nt = solver.grid.ix.size, solver.grid.jt.size
+    lim = sol.limiting.reshape(nx, nt)
+    assert lim[:, -1].all()
+    assert not lim[nx // 2, nt // 2]
+
+
+BONDED = {**PAPER, "nu_F": 1e4, "tau_max": 1.0}  # τ₀ = τ_max: u³ < 0 on all of ω̄ here
+
+
+def test_large_nu_F_stays_bonded_after_one_solve():
+    """A scene whose bonded solution meets the condition everywhere pays for one linear solve
+    and no active-set update."""
+    _, sol = solve(Scene(**BONDED))
+    assert sol.limiting_fraction == 0.0
+    assert sol.newton_iterations == 1 and sol.active_set_iterations == 0
+    assert sol.indicator.max() < 0
+
+
+def test_bonded_global_equilibrium_converges():
+    """Fully bonded: the resultant of the shell's edge forces 2ℓh(0, τ_max, −τ₀) equals the
+    resultant of the traction the shell passes to the foundation, to discretisation accuracy:
+    the relative imbalance falls on three grids (measured 0.45, 0.24, 0.17: order ≈ 0.9, the
+    edge singularity; see paper/errata.md)."""
+    scene = Scene(**BONDED)
+    imbalance = []
+    for n_x, n_theta in ((4, 12), (8, 24), (12, 36)):
+        _, sol = solve(scene, grid_shape(scene, n_x, n_theta), x_symmetric=True)
+        assert sol.limiting_fraction == 0.0
+        r = resultants(sol)
+        imbalance.append(np.linalg.norm(r["foundation"] - r["edges"]) / np.linalg.norm(r["edges"]))
+    assert imbalance[0] > imbalance[1] > imbalance[2], imbalance
+    order = np.log(imbalance[1] / imbalance[2]) / np.log(12 / 8)
+    assert order > 0.5, f"imbalances {imbalance}: order {order:.2f}"
+
+
+def test_limiting_zone_leaves_an_imbalance():
+    """With a limiting zone the foundation receives less than the edge forces: the limiting
+    rows balance the shell with the constraint's reaction, not with the foundation. The
+    imbalance stays far above the bonded one on the same grids (errata, Section 3.3)."""
+    scene = Scene(**PAPER)
+    out = []
+    for n_x, n_theta in ((4, 12), (8, 24)):
+        _, sol = solve(scene, grid_shape(scene, n_x, n_theta), x_symmetric=True)
+        r = resultants(sol)
+        out.append(np.linalg.norm(r["foundation"] - r["edges"]) / np.linalg.norm(r["edges"]))
+    assert out[1] > 0.5, out  # bonded on the same grid: 0.24
+
+
+def test_nonconvergence_raises_and_writes_nothing(tmp_path):
+    """A friction iteration cut short raises with what it reached; the CLI writes no file."""
+    with open("config/config.yaml") as f:
+        cfg = yaml.safe_load(f)
+    cfg = {"foundation": copy.deepcopy(cfg["foundation"])}
+    cfg["foundation"]["numerics"].update(n_x_contact=4, n_theta_contact=12, band_fraction=0.25,
+                                         newton_max_iterations=2)  # fmt: skip
+    cfg["foundation"]["figure8"]["E_bar"] = [10.0]
+    out = tmp_path / "figure8.csv"
+    with pytest.raises(ConvergenceError, match="limiting nodes"):
+        cli.main(["run", "figure8", "--config-json", json.dumps(cfg), "--out", str(out)])
+    assert not out.exists()

@@ -1,0 +1,97 @@
+"""The foundation of Section 3.3 and its fast solve: the θ-DFT mode solver against the
+monolithic sparse solve, the response scaling in Ē, and parameter checks before any solve.
+
+The foundation operator itself (interior, traction and Dirichlet rows) is verified against a
+manufactured solution by tests/test_manufactured.py (case "foundation", observed order 2).
+"""
+
+import copy
+import time
+
+import numpy as np
+import pytest
+import scipy.sparse.linalg as spla
+import yaml
+
+from model.foundation import (
+    ModeSolver,
+    Scene,
+    foundation_grid,
+    foundation_system,
+    grid_shape,
+    linear_matrix,
+)
+from model.products import compute
+from model.validation import ParameterError
+
+PAPER = dict(E_bar=10.0, nu_bar=0.0, a0=0.25, a=1.0, L=0.5, ell=0.25, h=1e-3, E=1e3, nu=0.25,
+             nu_F=1.0, tau0=1.0, tau_max=2.0)  # fmt: skip
+SHAPE = (9, 16, 6)
+
+
+@pytest.mark.parametrize("nu_bar", [0.0, 0.3])
+def test_mode_solver_equals_monolithic_solve(nu_bar):
+    """A₀ U = f by the θ-DFT (one real LU per mode) equals the sparse direct solve of the
+    assembled 3-D matrix to round-off, for a random f (every row, Dirichlet rows included)."""
+    scene = Scene(**{**PAPER, "nu_bar": nu_bar})
+    A = linear_matrix(foundation_system(foundation_grid(scene, SHAPE), scene)).tocsc()
+    f = np.random.default_rng(1).standard_normal(A.shape[0])
+    U = spla.spsolve(A, f)
+    U_fast = ModeSolver(scene, SHAPE).solve(f)
+    rel = np.abs(U_fast - U).max() / np.abs(U).max()
+    assert rel < 1e-11, f"fast and monolithic solves differ by {rel:.3g} (relative)"
+
+
+def test_mode_matrices_are_real_after_scaling():
+    """D⁻¹A_kD with D = diag(1, i, 1) is real (θ → −θ symmetry): the check in ModeSolver
+    holds for every mode of a small grid."""
+    ms = ModeSolver(Scene(**PAPER), SHAPE)
+    for k in range(SHAPE[1] // 2 + 1):
+        A = ms.mode_matrix(k)
+        assert abs(A.imag).max() <= 1e-13 * abs(A).max(), f"mode {k} is not real"
+
+
+def test_grid_shape_puts_contact_edges_on_nodes():
+    scene = Scene(**PAPER)
+    n_x, n_theta, n_r = grid_shape(scene, 20, 60)
+    assert (n_x, n_theta, n_r) == (41, 240, 31)
+    x = np.linspace(-scene.L, scene.L, n_x)
+    assert np.isclose(x, -scene.ell).any() and np.isclose(x, scene.ell).any()
+    theta = -np.pi + 2 * np.pi * np.arange(n_theta) / n_theta
+    assert np.isclose(theta, -np.pi / 2).any() and np.isclose(theta, 0).any()
+
+
+BAD = [
+    ("a0", 1.0, "a0"), ("a0", 1.5, "a0"), ("ell", 0.5, "ell"), ("h", 0.0, "h"),
+    ("h", -1e-3, "h"), ("nu", 0.5, "nu"), ("nu", -1.0, "nu"), ("nu_bar", 0.5, "nu_bar"),
+    ("nu_bar", -1.2, "nu_bar"), ("nu_F", 0.0, "nu_F"), ("nu_F", -1.0, "nu_F"),
+    ("tau_max", 0.5, "tau_max"),
+]  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def config():
+    with open("config/config.yaml") as f:
+        return yaml.safe_load(f)
+
+
+@pytest.mark.parametrize("key, value, name", BAD)
+def test_bad_parameters_fail_before_any_solve(config, key, value, name):
+    """Every product raises ParameterError naming the parameter, at once (no solve)."""
+    for product in ("figure8", "figure9", "figure10"):
+        cfg = copy.deepcopy(config)
+        cfg["foundation"]["scene"][key] = value
+        start = time.perf_counter()
+        with pytest.raises(ParameterError, match=name):
+            compute(product, cfg)
+        assert time.perf_counter() - start < 1.0, "the check came after work was done"
+
+
+def test_bad_scanned_value_fails_before_any_solve(config):
+    """A bad value late in a scan is refused before the first scene is solved."""
+    cfg = copy.deepcopy(config)
+    cfg["foundation"]["figure9"]["a0"] = [0.25, 1.2]
+    start = time.perf_counter()
+    with pytest.raises(ParameterError, match="a0"):
+        compute("figure9", cfg)
+    assert time.perf_counter() - start < 1.0
