@@ -1,0 +1,211 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Section 3 — The shell-membrane on an elastic foundation with static friction (Figures 8–10)
+#
+# **3.1. The displacement-based friction law.** Kikuchi and Oden's static Coulomb law cannot
+# be imposed on a free contact boundary in its stress form, so the paper replaces it by
+# Hypothesis 1, eq. (11):
+#
+# $$u^3 \le -\frac{1}{2\nu_F}(u_\alpha u^\alpha)^{1/2},$$
+#
+# with $g = 2\nu_F u^3 + (u_\alpha u^\alpha)^{1/2} < 0$ *bonded* and $g = 0$ *limiting
+# equilibrium*. The constraint is convex in $\mathbf u$, and so is the energy subject to it.
+#
+# **3.2–3.3. The model.** A linear elastic foundation on $x \in (-L, L)$, $\theta \in (-\pi,\pi)$
+# periodic, $r \in (a_0, a)$, clamped on $r = a_0$ and $x = \pm L$, traction-free on $r = a$ off
+# the contact region $\omega = (-\ell,\ell)\times(-\pi/2, 0)$. On $\omega$ a shell-membrane of
+# thickness $h$ shares the foundation's displacement and is loaded by its traction; its edges
+# carry $\tau_0$ ($\theta = -\pi/2$) and $\tau_{\max}$ ($\theta = 0$) and are free at $x = \pm\ell$.
+# Where $g < 0$ the bonded shell equations hold; where $g = 0$ the limiting-equilibrium
+# equations, which are the Euler–Lagrange equations of the energy with the constraint active
+# (engineer F's derivation, `derivations/shell.py`; the generated residuals in `model/generated/`).
+#
+# **How this reproduction solves it** (`model/foundation.py`, `model/contact.py`):
+#
+# * second-order finite differences on a uniform $(x,\theta,r)$ grid; the shell's tangential
+#   derivatives are taken on $\bar\omega$ itself (one-sided at $\partial\omega$);
+# * the foundation's coefficients do not depend on $\theta$ and its $\theta$-differences are
+#   circulant, so a DFT in $\theta$ splits it into independent $(x,r)$ problems, one real sparse
+#   LU per mode; the foundation's response on $\omega$ (a Neumann-to-Dirichlet map) is computed
+#   once per scene from $3n_{x,\omega}$ loads and reused by every iteration — the reduced
+#   problem gives the monolithic sparse solution to round-off (`tests/test_contact.py`);
+# * the friction free boundary by a semismooth Newton (primal–dual active-set) iteration: a
+#   node is limiting while its multiplier $\lambda = h\,\mathrm{Norm}/(2\nu_F) \ge 0$, bonded
+#   while $g \le 0$; it stops when the map is unchanged after a converged Newton step (the
+#   discrete KKT conditions); a scene that is bonded after the first solve stops there.
+
+# %%
+from dataclasses import replace
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+import yaml
+
+from figures.figure8 import draw as draw8
+from figures.figure9 import draw as draw9
+from figures.figure10 import draw as draw10
+from model.contact import solve_scene
+from model.foundation import grid_shape
+from model.foundation_results import figure_table, resultants, scenes
+
+with open("config/config.yaml") as f:
+    config = yaml.safe_load(f)
+RESULTS = Path("results")
+numerics = config["foundation"]["numerics"]
+print("scene:", config["foundation"]["scene"])
+print("numerics:", numerics)
+
+# %% [markdown]
+# ## The fields on the contact region
+#
+# One scene (Figure 8's first: $\bar E = 10$, $a_0 = 1/4$): displacement magnitude
+# $(u_iu^i)^{1/2}$, surface shear $(T^3_\alpha T^\alpha_3)^{1/2}$, normal stress $T^3_3$ on
+# $r = a$, and the bonded/limiting map. From `results/fields/` when the workflow has run,
+# otherwise computed here on the coarse grid $10\times30$ (a few seconds).
+
+# %%
+field_file = RESULTS / "fields" / "figure8" / "figure8_E_foundation_10.npz"
+if field_file.is_file():
+    f = dict(np.load(field_file))
+    source = f"{field_file} (grid {tuple(int(n) for n in f['shape'])})"
+else:
+    solver = {k: v for k, v in numerics.items() if k not in ("n_x_contact", "n_theta_contact")}
+    _, scene = scenes(config, "figure8")[0]
+    sol = solve_scene(scene, grid_shape(scene, 10, 30), solver)
+    f = dict(x=sol.x, theta=sol.theta, displacement=np.sqrt(sol.displacement_squared),
+             shear=np.sqrt(np.abs(sol.shear_squared)), traction=sol.traction,
+             limiting=sol.limiting, shape=np.array(sol.shape))  # fmt: skip
+    source = f"computed here on grid {sol.shape}"
+nx = len(np.unique(f["x"]))
+shape2 = (nx, len(f["x"]) // nx)
+X, T = f["x"].reshape(shape2), f["theta"].reshape(shape2)
+panels = [("displacement $(u_iu^i)^{1/2}$", f["displacement"]),
+          (r"shear $(T^3_\alpha T^\alpha_3)^{1/2}$", f["shear"]),
+          ("normal stress $T^3_3$", f["traction"][2]),
+          ("limiting equilibrium (1) / bonded (0)", f["limiting"].astype(float))]  # fmt: skip
+fig, axes = plt.subplots(1, 4, figsize=(16, 3.6), layout="constrained")
+for ax, (title, values) in zip(axes, panels, strict=True):
+    m = ax.pcolormesh(X, T, values.reshape(shape2), shading="nearest")
+    fig.colorbar(m, ax=ax)
+    ax.set_title(title)
+    ax.set_xlabel("$x$")
+    ax.set_ylabel(r"$\theta$")
+fig.suptitle(f"Fields on $r = a$ over $\\bar\\omega$ ({source})")
+plt.show()
+
+# %% [markdown]
+# The shell slips (limiting equilibrium) along the loaded edges, mostly from the pulled edge
+# $\theta = 0$ inwards, and stays bonded in a band across the middle. The shear and the normal
+# stress concentrate along the edges of $\omega$: the membrane hands its edge load to the
+# foundation there, which makes the surface stresses singular at $\partial\omega$.
+
+# %% [markdown]
+# ## Figures 8, 9 and 10
+#
+# The paper's "total" quantities are sums over the grid nodes of $\bar\omega$ (they grow
+# with the number of nodes); beside them the $L^2(\omega)$ norms with trapezoidal weights,
+# and the norms over $\omega$ less a band of 1/10 of each side's extent along $\partial\omega$.
+# From `results/figureN.csv` when present, otherwise computed here on the coarse grid
+# $10\times30$.
+
+# %%
+coarse = {**config, "foundation": {**config["foundation"],
+          "numerics": {**numerics, "n_x_contact": 10, "n_theta_contact": 30}}}  # fmt: skip
+tables = {}
+for name in ("figure8", "figure9", "figure10"):
+    path = RESULTS / f"{name}.csv"
+    tables[name] = pd.read_csv(path) if path.is_file() else figure_table(coarse, name)
+    grid = tables[name][["n_x", "n_theta", "n_r"]].iloc[0].tolist()
+    print(f"{name}: {'results' if path.is_file() else 'coarse grid, computed here'}, grid {grid}")
+for name, draw in (("figure8", draw8), ("figure9", draw9), ("figure10", draw10)):
+    draw(tables[name])
+    plt.show()
+
+# %%
+cols = ["limiting_fraction", "newton_iterations", "active_set_updates", "residual"]
+for name, first in (("figure8", "E_foundation"), ("figure9", "a0")):
+    print(name)
+    print(tables[name][[first, *cols]].to_string(index=False))
+
+# %% [markdown]
+# ## The paper's conclusions (i)–(iv), trend by trend
+#
+# Measured on the tables above (monotone over the whole scan, or not):
+
+
+# %%
+def trend(values) -> str:
+    d = np.diff(np.asarray(values, float))
+    if (d > 0).all():
+        return "increases"
+    if (d < 0).all():
+        return "decreases"
+    return "is not monotone"
+
+
+t8, t9, t10 = tables["figure8"], tables["figure9"], tables["figure10"]
+# (claim, grid sum, L2 norm, the trend along the scan that the claim means)
+claims = [
+    ("(i) E_bar up: surface displacement decreases", t8["total_displacement"],
+     t8["displacement_l2"], "decreases"),
+    ("(ii) E_bar up: surface shear increases", t8["total_shear"], t8["shear_l2"], "increases"),
+    ("(iii) thickness up (a0 down): displacement increases", t9["total_displacement"],
+     t9["displacement_l2"], "decreases"),
+    ("(iv) thickness up (a0 down): shear increases", t9["total_shear"], t9["shear_l2"],
+     "decreases"),
+    ("Fig. 10: thickness up (a0 down): total stress increases", t10["total_stress"],
+     t10["stress_l2"], "decreases"),
+]  # fmt: skip
+for text, total, l2, expected in claims:
+    got_total, got_l2 = trend(total), trend(l2)
+    verdict = "reproduced" if got_total == expected and got_l2 == expected else "NOT reproduced"
+    print(f"{text}: grid sum {got_total}, L2 norm {got_l2} along the scan -> {verdict}")
+
+# %% [markdown]
+# ## Equilibrium and the limiting zone
+#
+# For a bonded shell the edge forces $2\ell h(0,\tau_{\max},-\tau_0)$ must all pass to the
+# foundation; in limiting equilibrium the limiting rows balance the shell against the
+# constraint's reaction instead, and part of the load never reaches the foundation
+# (`paper/errata.md`, "Section 3.3: foundation numerics"). Measured on the coarse grid:
+
+# %%
+solver = {k: v for k, v in numerics.items() if k not in ("n_x_contact", "n_theta_contact")}
+_, scene = scenes(config, "figure8")[0]
+bonded = replace(scene, nu_F=1e4, tau_max=scene.tau0)
+for label, sc in (("paper scene, nu_F = 1", scene), ("nu_F = 1e4, tau_max = tau0", bonded)):
+    sol = solve_scene(sc, grid_shape(sc, 10, 30), solver)
+    r = resultants(sol)
+    imb = np.linalg.norm(r["foundation"] - r["edges"]) / np.linalg.norm(r["edges"])
+    print(
+        f"{label}: limiting fraction {sol.limiting_fraction:.3f}, foundation receives "
+        f"{r['foundation']}, edges apply {r['edges']}, relative imbalance {imb:.3f}"
+    )
+
+# %% [markdown]
+# ## Grid refinement
+#
+# `benchmarks/foundation_grid_study.py` writes `results/foundation_grid_study.csv`: one scene
+# of each figure on three grids. Shown here when present.
+
+# %%
+study = RESULTS / "foundation_grid_study.csv"
+if study.is_file():
+    g = pd.read_csv(study)
+    show = ["figure", "value", "n_x_contact", "n_theta_contact", "displacement_l2",
+            "displacement_l2_change", "shear_l2", "shear_l2_change", "shear_l2_band",
+            "shear_l2_band_change", "shear_resultant_change", "limiting_fraction"]  # fmt: skip
+    print(g[show].to_string(index=False))
+else:
+    print("results/foundation_grid_study.csv not present (run the workflow)")
