@@ -93,6 +93,7 @@ foundation:
     n_x_contact: 20       # grid intervals across [-ell, ell] (h_x = 0.025; h_r as close to h_x)
     n_theta_contact: 60   # grid intervals across [-pi/2, 0] (a h_theta = 0.026); N_theta = 4x
     x_symmetric: true     # solve for x -> -x symmetric loads only (tested against the full solve)
+    limiting_variant: derived   # derived | printed: limiting-equilibrium rows (paper/errata.md)
     newton_rtol: 1.0e-10  # Newton step |dy|/|y| (the paper's |1 - |u_m+1|/|u_m|| < 1e-10)
     newton_max_iterations: 40   # semismooth Newton steps (bonded solve included) before raising
     friction_rtol: 1.0e-10      # g > tol max|u| joins, lambda < -tol max|lambda| leaves the

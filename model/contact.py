@@ -63,9 +63,12 @@ class ConvergenceError(RuntimeError):
     """An iteration that did not converge; the message says what it reached."""
 
 
-def shell_module(case: str):
-    """The generated shell residuals, ``case`` in {"bonded", "limiting"} (derived variant)."""
-    return importlib.import_module(f"model.generated.shell_{case}_derived")
+def shell_module(case: str, variant: str = "derived"):
+    """The generated shell residuals, ``case`` in {"bonded", "limiting"}, ``variant`` in
+    {"derived", "printed"} (`derivations.shell.shell_equations`)."""
+    if variant not in ("derived", "printed"):
+        raise ValueError(f"shell variant {variant!r} is neither 'derived' nor 'printed'")
+    return importlib.import_module(f"model.generated.shell_{case}_{variant}")
 
 
 class ContactGrid:
@@ -213,9 +216,15 @@ class ContactSolver:
         self.symmetric = bool(solver_cfg["x_symmetric"])
         self.grid = ContactGrid(scene, self.shape)
         g = self.grid
+        # the bonded rows (and the multiplier) always derived: the printed bonded rows agree
+        # (up to a factor −a on Norm); the limiting rows of either variant
+        modules = {
+            "bonded": shell_module("bonded"),
+            "limiting": shell_module("limiting", solver_cfg["limiting_variant"]),
+        }
         self.ops = {
-            case: DiscreteOperator(shell_module(case), g, module_params(shell_module(case), scene))
-            for case in ("bonded", "limiting")
+            case: DiscreteOperator(mod, g, module_params(mod, scene))
+            for case, mod in modules.items()
         }
         fmod = foundation_module()
         self.fop = DiscreteOperator(fmod, g, module_params(fmod, scene))
