@@ -285,10 +285,11 @@ class MembraneProblem:
         F = np.concatenate(F)
         return (F, sps.vstack(J, format="csr")) if jacobian else F
 
-    def pde_nu_column(self, U, nu_F, step=1e-6):
-        """∂F/∂ν_F (central difference; exact up to rounding, F is affine in ν_F)."""
-        s = step * max(1.0, abs(nu_F))
-        return (self._pde(U, nu_F + s, False) - self._pde(U, nu_F - s, False)) / (2 * s)
+    def pde_nu_column(self, U, nu_F, F=None):
+        """∂F/∂ν_F = F(U, ν_F + 1) − F(U, ν_F): exact, F is affine in ν_F (the friction term
+        ν_F f^β); ``F``: the PDE rows at ν_F if already known."""
+        base = self._pde(U, nu_F, False) if F is None else F
+        return self._pde(U, nu_F + 1.0, False) - base
 
     def balance(self, U, nu_F) -> float:
         """B = ∫ nu_F_edge dx¹ + ∬ nu_F_body − ν_F ∬ nu_F_friction (trapezoidal rule) of
@@ -326,9 +327,10 @@ class MembraneProblem:
         return np.concatenate([np.ravel(r) for r in rows])
 
     def full_jacobian(self, X) -> sps.csc_matrix:
+        """The bordered Jacobian at X (see the module docstring)."""
         U, nu_F, lam = self._split(X)
-        _, J = self._pde(U, nu_F, True)
-        col = self.pde_nu_column(U, nu_F)[:, None]
+        F_pde, J = self._pde(U, nu_F, True)
+        col = self.pde_nu_column(U, nu_F, F_pde)[:, None]
         if self.use_balance:
             bU, bnu = self.balance_gradient(U, nu_F)
             return sps.bmat(
@@ -397,16 +399,17 @@ class MembraneProblem:
                           sol.history)
 
     def _damped(self, X, dX, norm, halvings=8):
-        """X + t dX with the first t = 1, 1/2, 1/4, ... that lowers max|F| (t = 1 when none
-        does: the full step is taken, and the divergence check decides)."""
-        t = 1.0
+        """(X + t dX, F there) with the first t = 1, 1/2, 1/4, ... that lowers max|F| (t = 1
+        when none does: the full step is taken, and the divergence check decides)."""
+        t, full = 1.0, None
         for _ in range(halvings):
             trial = X + t * dX
             F = self.full_residual(trial)
+            full = F if full is None else full
             if np.all(np.isfinite(F)) and np.max(np.abs(F)) < norm:
-                return trial
+                return trial, F
             t /= 2
-        return X + dX
+        return X + dX, full
 
     def _newton(self, X) -> Solution:
         """Newton's method; with ``numerics.reuse_factorisation`` the LU factors of the
@@ -415,8 +418,8 @@ class MembraneProblem:
         n = self.op.size
         history, nus = [], []
         lu = None
+        F = self.full_residual(X)
         for _ in range(self.num.max_iter):
-            F = self.full_residual(X)
             history.append(float(np.max(np.abs(F))))
             nus.append(float(X[n]))
             if not np.all(np.isfinite(F)):
@@ -428,10 +431,13 @@ class MembraneProblem:
             if fresh:
                 lu = spla.splu(self.full_jacobian(X))
             dX = lu.solve(-F)
-            X = self._damped(X, dX, history[-1]) if fresh else X + dX
+            if fresh:
+                X, F = self._damped(X, dX, history[-1])
+            else:
+                X = X + dX
+                F = self.full_residual(X)
             dU = np.max(np.abs(dX[:n])) / max(np.max(np.abs(X[:n])), 1e-300)
             if abs(dX[n]) < self.num.newton_tol and dU < self.num.newton_tol:
-                F = self.full_residual(X)
                 history.append(float(np.max(np.abs(F))))
                 nus.append(float(X[n]))
                 U, nu_F, lam = self._split(X)
