@@ -218,23 +218,57 @@ class ModeSolver:
         A = sum(self.blocks[o] * np.exp(2j * np.pi * k * o / n_theta) for o in (-1, 0, 1))
         return sps.csc_matrix(sps.diags(1 / self.D) @ A @ sps.diags(self.D))
 
+    def fold(self):
+        """(P, R) of the x → −x symmetric subspace: U = P U_h with U(c, −x, r) = p_c U(c, x, r),
+        p = (−1, 1, 1) (u¹ odd), U_h the values at x ≤ 0 without u¹ at x = 0 (zero); R keeps the
+        rows at x ≤ 0 without the u¹-equation at x = 0 (odd: met by every symmetric field)."""
+        n_x, _, n_r = self.shape
+        if n_x % 2 == 0:
+            raise ValueError("the symmetric fold needs x = 0 to be a node")
+        c, ix, ir = np.unravel_index(np.arange(self.n2), (3, n_x, n_r))
+        center = n_x // 2
+        keep = (ix < center) | ((ix == center) & (c != 0))
+        half = np.flatnonzero(keep)
+        pos = np.full(self.n2, -1)
+        pos[half] = np.arange(half.size)
+        mirror = np.ravel_multi_index((c, n_x - 1 - ix, ir), (3, n_x, n_r))
+        sign = np.where(c == 0, -1.0, 1.0)
+        src = np.where(ix <= center, np.arange(self.n2), mirror)
+        ok = pos[src] >= 0
+        P = sps.csr_matrix(
+            (np.where(ix <= center, 1.0, sign)[ok], (np.flatnonzero(ok), pos[src][ok])),
+            shape=(self.n2, half.size),
+        )
+        R = sps.csr_matrix((np.ones(half.size), (np.arange(half.size), half)), (half.size, self.n2))
+        return P, R, mirror, sign
+
     def solve_hat(self, f_hat, rows=None) -> np.ndarray:
-        """Per mode k = 0 … N_θ/2: A_k⁻¹ f_hat[k] (f_hat[k] of shape (n2, m); one array for
-        all modes if 2-D), restricted to ``rows`` of the (component, x, r) ordering."""
+        """Per mode k = 0 … N_θ/2: A_k⁻¹ f_hat[k] (f_hat of shape (K, n2, m), or (n2, m) for the
+        same right-hand side in every mode), restricted to ``rows`` of the (component, x, r)
+        ordering. A right-hand side symmetric under x → −x (u¹ odd) is solved on x ≤ 0 only
+        (`fold`): grid, stencils and coefficients are mirror-symmetric, so the solution is the
+        same."""
         n_theta = self.shape[1]
         K = n_theta // 2 + 1
         rows = np.arange(self.n2) if rows is None else np.asarray(rows)
         f_hat = np.asarray(f_hat)
-        out = np.empty((K, rows.size, f_hat.shape[-1]), dtype=complex)
+        f_hat = np.broadcast_to(f_hat, (K, *f_hat.shape)) if f_hat.ndim == 2 else f_hat
+        P, R, mirror, sign = self.fold()
+        if np.array_equal(f_hat[:, mirror] * sign[:, None], f_hat):
+            expand = sps.diags(self.D[rows]) @ P[rows]
+        else:
+            P = R = sps.identity(self.n2, format="csr")
+            expand = sps.diags(self.D[rows]) @ P[rows]
+        m = f_hat.shape[2]
+        out = np.empty((K, rows.size, m), dtype=complex)
         for k in range(K):
             A = self.mode_matrix(k)
-            lu = spla.splu(
-                sps.csc_matrix((np.ascontiguousarray(A.data.real), A.indices, A.indptr), A.shape)
+            A = sps.csc_matrix((np.ascontiguousarray(A.data.real), A.indices, A.indptr), A.shape)
+            rhs = R @ (f_hat[k] / self.D[:, None])
+            x = spla.splu(sps.csc_matrix(R @ A @ P)).solve(
+                np.ascontiguousarray(np.hstack([rhs.real, rhs.imag]))
             )
-            rhs = (f_hat if f_hat.ndim == 2 else f_hat[k]) / self.D[:, None]
-            x = lu.solve(np.ascontiguousarray(np.hstack([rhs.real, rhs.imag])))
-            m = rhs.shape[1]
-            out[k] = (x[rows, :m] + 1j * x[rows, m:]) * self.D[rows, None]
+            out[k] = expand @ (x[:, :m] + 1j * x[:, m:])
         return out
 
     def solve(self, f: np.ndarray) -> np.ndarray:

@@ -95,3 +95,18 @@ def test_bad_scanned_value_fails_before_any_solve(config):
     with pytest.raises(ParameterError, match="a0"):
         compute("figure9", cfg)
     assert time.perf_counter() - start < 1.0
+
+
+def test_symmetric_right_hand_side_is_solved_on_half_the_grid():
+    """A right-hand side symmetric under x → −x (u¹ odd) takes the folded solve on x ≤ 0; it
+    equals the monolithic solve to round-off."""
+    scene = Scene(**PAPER)
+    A = linear_matrix(foundation_system(foundation_grid(scene, SHAPE), scene)).tocsc()
+    f = np.random.default_rng(2).standard_normal((3,) + SHAPE)
+    f = f + np.array([-1.0, 1.0, 1.0])[:, None, None, None] * f[:, ::-1]
+    ms = ModeSolver(scene, SHAPE)
+    P, R, mirror, sign = ms.fold()
+    assert P.shape[1] == R.shape[0] < ms.n2 * 0.6
+    U = spla.spsolve(A, f.ravel())
+    rel = np.abs(ms.solve(f.ravel()) - U).max() / np.abs(U).max()
+    assert rel < 1e-11, f"folded and monolithic solves differ by {rel:.3g}"
