@@ -91,3 +91,13 @@ rule foundation_grid_study:
 PAPER_OUTPUTS += [
     f"results/{name}.{ext}" for name in FOUNDATION_FIGURES for ext in ("csv", "png", "pdf")
 ] + ["results/foundation_grid_study.csv"]
+
+NOTEBOOK_SECTIONS["05_foundation_results"] = ("foundation",)
+NOTEBOOK_INPUTS["05_foundation_results"] = [
+    *FOUNDATION_CODE,
+    *[f"figures/{name}.py" for name in FOUNDATION_FIGURES],
+    "figures/style.py",
+    *[f"results/{name}.csv" for name in FOUNDATION_FIGURES],
+    "results/fields/figure8",
+    "results/foundation_grid_study.csv",
+]
