@@ -8,20 +8,22 @@ import sys
 
 import pandas as pd
 
+from figures.figure5 import method
 from figures.style import plt, save
 
 
 def draw(data: pd.DataFrame):
     fig, ax = plt.subplots(figsize=(6, 4.2), layout="constrained")
     ax.errorbar(data["tau_max"], data["nu_F"], yerr=data["nu_F_error"], fmt="o-", ms=4,
-                capsize=2, label=r"2-D membrane model, $\nu_F$ (bar: Richardson error)")
+                capsize=2, label=rf"$\nu_F$: {method(data)}")
     ax.plot(data["tau_max"], data["nu_F_capstan"], "--", color="C3",
             label=r"capstan (1): $\ln(\tau_{\max}/\tau_0)/(\pi/2)$")
     ax.plot(data["tau_max"], data["nu_F_belt"], ":", color="k", lw=2,
             label=r"belt equation ($c = 0$, weight, $\varrho V^2$)")
     ax.set_xlabel(r"applied tension $\tau_{\max}$ ($\tau_0 = 1$)")
     ax.set_ylabel(r"coefficient of friction $\nu_F$")
-    ax.set_title(r"Figure 4: $c = 0$, $E = 10^3$, $\nu = 1/4$, $V = 0.01$, $\varrho = 0.01$")
+    ax.set_title(r"Figure 4: $c = 0$, $E = 10^3$, $\nu = 1/4$, $V = 0.01$, $\varrho = 0.01$"
+                 "\n(bars: Richardson error estimate)", fontsize="medium")
     ax.legend(loc="upper left")
     return fig
 

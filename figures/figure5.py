@@ -12,6 +12,20 @@ import pandas as pd
 from figures.style import plt, save
 
 
+def method(data: pd.DataFrame) -> str:
+    """How the ν_F column was obtained, from the ``how`` column: the equations and friction
+    reading of the 2-D rows, and whether c = 0 rows are the belt equation."""
+    how = data["how"].astype(str) if "how" in data else pd.Series(dtype=str)
+    belt = how.str.startswith("belt")
+    parts = []
+    if (~belt).any():
+        words = how[~belt].iloc[0].split(", ")
+        parts.append("2-D model, " + ", ".join(words[1:3]))
+    if belt.any():
+        parts.append(r"$c = 0$: belt equation")
+    return "; ".join(parts) or "2-D model"
+
+
 def draw_by_tau(data: pd.DataFrame, x: str, xlabel: str, title: str, belt: bool = False):
     """ν_F (with error bars) against column ``x``, one curve per τ_max."""
     fig, ax = plt.subplots(figsize=(6, 4.2), layout="constrained")
@@ -23,7 +37,7 @@ def draw_by_tau(data: pd.DataFrame, x: str, xlabel: str, title: str, belt: bool 
                     label=rf"belt equation, $\tau_{{\max}} = {tau:g}$")
     ax.set_xlabel(xlabel)
     ax.set_ylabel(r"coefficient of friction $\nu_F$")
-    ax.set_title(title)
+    ax.set_title(f"{title}\n{method(data)}", fontsize="medium")
     ax.legend(loc="best", ncol=2 if belt else 1)
     return fig
 

@@ -8,6 +8,7 @@ import sys
 
 import pandas as pd
 
+from figures.figure5 import method
 from figures.style import plt, save
 
 LABELS = {"nu": r"Poisson's ratio $\nu$", "E": r"Young's modulus $E$", "V": r"speed $V$"}
@@ -24,7 +25,8 @@ def draw(data: pd.DataFrame):
             ax.set_xscale("log")
         ax.legend(loc="best")
     axes[0].set_ylabel(r"coefficient of friction $\nu_F$")
-    fig.suptitle(r"Sensitivity at the baseline ($\tau_{\max} = 3/2$, $c = 0$, $\varrho = 0.01$)")
+    fig.suptitle(r"Sensitivity at the baseline ($\tau_{\max} = 3/2$, $c = 0$, $\varrho = 0.01$): "
+                 + method(data))
     return fig
 
 

@@ -13,7 +13,8 @@ def membrane_variant_json(wildcards):
     """The membrane section with the variant's numerics overrides (as variant_config)."""
     from model.membrane_products import variant_config
 
-    return json.dumps(variant_config(config, wildcards.variant), sort_keys=True)
+    merged = variant_config(config, wildcards.variant)
+    return json.dumps({"membrane": merged["membrane"]}, sort_keys=True)
 MEMBRANE_CODE = [
     "model/__main__.py",
     "model/products.py",
@@ -123,4 +124,13 @@ PAPER_OUTPUTS += [
     for v in MEMBRANE_VARIANTS
     for n in MEMBRANE_FIGURES
     for ext in ("csv", "png", "pdf")
+]
+
+NOTEBOOK_SECTIONS["04_membrane_results"] = ("membrane",)
+NOTEBOOK_INPUTS["04_membrane_results"] = [
+    *MEMBRANE_CODE,
+    "figures/style.py",
+    *[f"figures/{n}.py" for n in MEMBRANE_FIGURES],
+    *[f"results/{n}.csv" for n in MEMBRANE_PRODUCTS],
+    *[f"results/variants/{v}/{n}.csv" for v in MEMBRANE_VARIANTS for n in MEMBRANE_SCANS],
 ]
