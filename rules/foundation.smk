@@ -20,18 +20,15 @@ FOUNDATION_CODE = [
 ]
 
 
-def foundation_json(fields_dir):
-    """The foundation section as JSON, with the directory for the per-scene fields."""
-    return json.dumps(
-        {"foundation": {**config["foundation"], "fields_dir": fields_dir}}, sort_keys=True
-    )
-
-
 rule foundation_data:
     input:
         code=FOUNDATION_CODE,
     params:
-        cfg=lambda wildcards: foundation_json(f"results/fields/{wildcards.name}"),
+        # the foundation section, with the directory for the per-scene fields
+        cfg=lambda w: json.dumps(
+            {"foundation": {**config["foundation"], "fields_dir": f"results/fields/{w.name}"}},
+            sort_keys=True,
+        ),
     output:
         csv="results/{name}.csv",
         fields=directory("results/fields/{name}"),
