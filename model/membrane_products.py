@@ -161,7 +161,8 @@ def _scan(cfg, rows) -> pd.DataFrame:
         seeds = r.solutions
         out.append({**extra, "nu_F": r.nu_F, "nu_F_error": r.nu_F_error,
                     "observed_order": r.order, "asymptotic": r.asymptotic,
-                    "finest_grid": f"{r.grids[-1][0]}x{r.grids[-1][1]}" if r.grids else "",
+                    "finest_grid": f"{r.grids[-1][0]}x{r.grids[-1][1]}" if r.grids
+                    else "closed form",
                     "how": r.how})
     return pd.DataFrame(out)
 
