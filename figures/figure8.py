@@ -32,7 +32,8 @@ def panel(ax, data: pd.DataFrame, x: str, quantity: str):
                label=r"$L^2$ over $\omega$ less edge band")  # fmt: skip
     right.set_ylabel(r"$L^2$ norm", color="C3")
     lines = ax.get_lines() + right.get_lines()
-    ax.legend(lines, [line.get_label() for line in lines], loc="best")
+    right.legend(lines, [line.get_label() for line in lines], loc="upper center",
+                 bbox_to_anchor=(0.5, -0.17), ncol=2, fontsize=8)  # fmt: skip
     grid = (
         f"grid {int(data['n_x'].iloc[0])}×{int(data['n_theta'].iloc[0])}×{int(data['n_r'].max())}"
     )
