@@ -1,0 +1,81 @@
+"""The Section 2.3 products' numerics (model.membrane_products): the plan from the config, the
+belt shortcut, Richardson and the asymptotic flag, refinement, variants."""
+
+import copy
+import warnings
+
+import pytest
+import yaml
+
+from model.belt import belt_nu_F
+from model.membrane import Numerics, Scene
+from model.membrane_products import (
+    Plan,
+    answer,
+    in_asymptotic_range,
+    nu_F_on_grids,
+    plan_from,
+    richardson,
+    variant_config,
+)
+from model.validation import ParameterError
+
+warnings.filterwarnings("ignore", category=RuntimeWarning)
+with open("config/config.yaml") as f:
+    CONFIG = yaml.safe_load(f)
+
+
+def test_richardson_order_and_error_on_an_exact_second_order_sequence():
+    values = [1 + 4.0, 1 + 1.0, 1 + 0.25]  # nu = 1 + C h^2, h halved
+    err, p = richardson(values)
+    assert p == pytest.approx(2.0) and err == pytest.approx(0.25)
+    assert in_asymptotic_range(values)
+
+
+def test_sign_change_is_flagged_with_the_largest_difference_as_error():
+    values = [1.0, 1.001, 1.0005]
+    err, p = richardson(values)
+    assert p == 0.0 and err == pytest.approx(1e-3)
+    assert not in_asymptotic_range(values)
+    assert not in_asymptotic_range([1.0, 1.1, 1.101])  # ratio 100: order 6.6
+
+
+def test_belt_answers_only_c0_scenes_of_the_kinetic_derived_reading():
+    plan = plan_from(CONFIG)
+    scene = Scene()
+    r = answer(scene, plan)
+    assert r.how.startswith("belt") and r.nu_F == belt_nu_F(1.5, rho=0.01, V=0.01)
+    for p in (plan_from(variant_config(CONFIG, "law8")),
+              plan_from(variant_config(CONFIG, "printed"))):
+        assert not p.uses_belt(scene)
+    assert not plan.uses_belt(Scene(c=0.05))
+
+
+def test_refinement_adds_a_grid_when_the_error_exceeds_the_target():
+    """c = 0.1 on 17x7 -> 33x13 -> 65x25: error ~1e-4 > 1e-5, so one halving is added."""
+    grids = ((17, 7), (33, 13), (65, 25))
+    r = nu_F_on_grids(Scene(tau_max=2.0, c=0.1), Plan(Numerics(), grids, False, 1e-5, 1))
+    assert r.grids == grids + ((129, 49),) and len(r.values) == 4
+    plain = nu_F_on_grids(Scene(tau_max=2.0, c=0.1), Plan(Numerics(), grids, False, 1e-5, 0))
+    assert plain.grids == grids and plain.values == r.values[:3]
+
+
+def test_variant_config_merges_numerics_only():
+    cfg = variant_config(CONFIG, "law8")
+    assert cfg["membrane"]["numerics"]["friction"] == "law8"
+    assert cfg["membrane"]["scene"] == CONFIG["membrane"]["scene"]
+    assert CONFIG["membrane"]["numerics"]["friction"] == "kinetic"  # not mutated
+    with pytest.raises(ParameterError):
+        variant_config(CONFIG, "nonesuch")
+
+
+@pytest.mark.parametrize(
+    "numerics",
+    [dict(grids=[[65, 13], [129, 25]]), dict(target_error=-1.0), dict(max_refinements=-1),
+     dict(grids=[[4, 13], [7, 25], [13, 49]])],
+)
+def test_bad_product_numerics_raise_before_any_solve(numerics):
+    cfg = copy.deepcopy(CONFIG)
+    cfg["membrane"]["numerics"].update(numerics)
+    with pytest.raises(ParameterError):
+        plan_from(cfg)
