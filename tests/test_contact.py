@@ -13,6 +13,7 @@ from model import __main__ as cli
 from model.contact import ContactSolver, ConvergenceError, local_to_full, monolithic_solve
 from model.foundation import Scene, grid_shape
 from model.foundation_results import resultants
+from model.products import compute
 
 PAPER = dict(E_bar=10.0, nu_bar=0.0, a0=0.25, a=1.0, L=0.5, ell=0.25, h=1e-3, E=1e3, nu=0.25,
              nu_F=1.0, tau0=1.0, tau_max=2.0)  # fmt: skip
@@ -145,3 +146,21 @@ def test_nonconvergence_raises_and_writes_nothing(tmp_path):
     with pytest.raises(ConvergenceError, match="limiting nodes"):
         cli.main(["run", "figure8", "--config-json", json.dumps(cfg), "--out", str(out)])
     assert not out.exists()
+
+
+def test_fields_are_saved_for_the_notebook(tmp_path):
+    """With fields_dir set, every scene's fields on ω̄ are written (after all converged)."""
+    with open("config/config.yaml") as f:
+        cfg = {"foundation": copy.deepcopy(yaml.safe_load(f)["foundation"])}
+    cfg["foundation"]["numerics"].update(n_x_contact=4, n_theta_contact=12, band_fraction=0.25)
+    cfg["foundation"]["figure8"]["E_bar"] = [10.0, 20.0]
+    cfg["foundation"]["fields_dir"] = str(tmp_path)
+    table = compute("figure8", cfg)
+    assert list(table.columns[:5]) == [
+        "E_foundation", "total_displacement", "total_shear", "displacement_l2", "shear_l2"
+    ]  # fmt: skip
+    for value in (10, 20):
+        fields = np.load(tmp_path / f"figure8_E_foundation_{value}.npz")
+        n = 5 * 13  # ω̄ nodes on the 4 × 12 grid
+        assert fields["u"].shape == (3, n) and fields["traction"].shape == (3, n)
+        assert fields["limiting"].dtype == bool and fields["limiting"].any()
