@@ -197,15 +197,20 @@ for label, sc in (("paper scene, nu_F = 1", scene), ("nu_F = 1e4, tau_max = tau0
 # ## Grid refinement
 #
 # `benchmarks/foundation_grid_study.py` writes `results/foundation_grid_study.csv`: one scene
-# of each figure on three grids. Shown here when present.
+# of each figure on three grids (10 × 30, 20 × 60, 30 × 90 intervals over $\bar\omega$), the
+# relative change to the next finer grid, the observed order and the Richardson estimate of
+# each grid's error. Shown here when present. Measured (paper/errata.md): first-order
+# convergence capped by the $r^{-1/2}$ traction singularity at $\partial\omega$; the 1 %
+# criterion between the figure grid and the next is not met (‖u‖: 9.8 % at Ē = 10); the
+# $L^2$ norm of the shear does not converge; the resultant shear force changes by 2 %.
 
 # %%
 study = RESULTS / "foundation_grid_study.csv"
 if study.is_file():
     g = pd.read_csv(study)
-    show = ["figure", "value", "n_x_contact", "n_theta_contact", "displacement_l2",
-            "displacement_l2_change", "shear_l2", "shear_l2_change", "shear_l2_band",
-            "shear_l2_band_change", "shear_resultant_change", "limiting_fraction"]  # fmt: skip
-    print(g[show].to_string(index=False))
+    for measure in ("displacement_l2", "shear_l2", "shear_l2_band", "shear_resultant"):
+        show = ["figure", "value", "n_x_contact", measure, f"{measure}_change",
+                f"{measure}_order", f"{measure}_error_estimate"]  # fmt: skip
+        print(g[[c for c in show if c in g.columns]].to_string(index=False), "\n")
 else:
     print("results/foundation_grid_study.csv not present (run the workflow)")
