@@ -6,13 +6,13 @@ manufactured solution by tests/test_manufactured.py (case "foundation", observed
 """
 
 import copy
-import time
 
 import numpy as np
 import pytest
 import scipy.sparse.linalg as spla
 import yaml
 
+import model.contact as contact
 from model.foundation import (
     ModeSolver,
     Scene,
@@ -75,26 +75,32 @@ def config():
         return yaml.safe_load(f)
 
 
+@pytest.fixture
+def no_solve(monkeypatch):
+    """Any attempt to build a solver fails the test: the check must come first."""
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("a solve was started before the parameters were checked")
+
+    monkeypatch.setattr(contact.ContactSolver, "__init__", refuse)
+
+
 @pytest.mark.parametrize("key, value, name", BAD)
-def test_bad_parameters_fail_before_any_solve(config, key, value, name):
-    """Every product raises ParameterError naming the parameter, at once (no solve)."""
+def test_bad_parameters_fail_before_any_solve(config, no_solve, key, value, name):
+    """Every product raises ParameterError naming the parameter, before any solve."""
     for product in ("figure8", "figure9", "figure10"):
         cfg = copy.deepcopy(config)
         cfg["foundation"]["scene"][key] = value
-        start = time.perf_counter()
         with pytest.raises(ParameterError, match=name):
             compute(product, cfg)
-        assert time.perf_counter() - start < 1.0, "the check came after work was done"
 
 
-def test_bad_scanned_value_fails_before_any_solve(config):
+def test_bad_scanned_value_fails_before_any_solve(config, no_solve):
     """A bad value late in a scan is refused before the first scene is solved."""
     cfg = copy.deepcopy(config)
     cfg["foundation"]["figure9"]["a0"] = [0.25, 1.2]
-    start = time.perf_counter()
     with pytest.raises(ParameterError, match="a0"):
         compute("figure9", cfg)
-    assert time.perf_counter() - start < 1.0
 
 
 def test_symmetric_right_hand_side_is_solved_on_half_the_grid():
