@@ -27,14 +27,16 @@ Z is built once per scene from 3 n_x,ω solves by the θ-DFT (θ-translation giv
 columns), and reused by every Newton and active-set iteration; the result is the monolithic
 solve of the same discrete system (tested).
 
-Friction: a primal–dual active-set iteration. At a node of the active set 𝒜 the limiting rows
-hold; elsewhere the bonded rows. With the multiplier λ = h Norm(u)/(2ν_F) of the constraint
-(the Euler–Lagrange equations of the energy with the constraint g ≤ 0: Tan^β = λ u^β/(h s),
-Norm = 2ν_F λ/h), a node leaves 𝒜 when λ < 0 and joins it when g > 0. Stopping rule: 𝒜 is
-unchanged by an update after Newton has converged on it (‖δy‖ ≤ rtol ‖y‖ and the residual at
-round-off), so that at exit g ≤ tol off 𝒜, g = 0 to Newton tolerance on 𝒜 and λ ≥ −tol on 𝒜:
-the discrete KKT conditions. A scene whose bonded solution has g ≤ tol everywhere stops after
-that one linear solve.
+Friction: a semismooth Newton (primal–dual active-set) iteration. At a node of the limiting
+set 𝒜 the limiting rows hold; elsewhere the bonded rows. With the multiplier
+λ = h Norm(u)/(2ν_F) of the constraint (the Euler–Lagrange equations of the energy with the
+constraint g ≤ 0: Tan^β = λ u^β/(h s), Norm = 2ν_F λ/h), a node leaves 𝒜 when λ < 0 and joins
+it when g > 0; 𝒜 is updated before every Newton step. Stopping rule: 𝒜 is unchanged by the
+update after a Newton step with ‖δy‖ ≤ rtol ‖y‖, so that at exit g ≤ tol off 𝒜, g = 0 to
+Newton tolerance on 𝒜 and λ ≥ −tol on 𝒜: the discrete KKT conditions. A scene whose bonded
+solution has g ≤ tol everywhere stops after that one linear solve. Optionally
+(``x_symmetric``) only loads symmetric under x → −x are solved for (half the unknowns); the
+full solve shows the symmetry and gives the same solution (tested).
 """
 
 from __future__ import annotations
