@@ -3,18 +3,12 @@
 # through the wildcard {name}; the same for each variant of membrane.variants (the numerics
 # overrides merged by model.membrane_products.variant_config) into results/variants/<v>/.
 
+from model.membrane_products import variant_config as membrane_variant_config
+
 MEMBRANE_PRODUCTS = ["figure4", "figure5", "figure6", "figure7", "values", "sensitivity"]
 MEMBRANE_FIGURES = ["figure4", "figure5", "figure6", "figure7", "sensitivity"]
 MEMBRANE_SCANS = ["figure4", "figure5", "figure6", "figure7", "sensitivity"]
 MEMBRANE_VARIANTS = sorted(config["membrane"]["variants"])
-
-
-def membrane_variant_json(wildcards):
-    """The membrane section with the variant's numerics overrides (as variant_config)."""
-    from model.membrane_products import variant_config
-
-    merged = variant_config(config, wildcards.variant)
-    return json.dumps({"membrane": merged["membrane"]}, sort_keys=True)
 MEMBRANE_CODE = [
     "model/__main__.py",
     "model/products.py",
@@ -58,7 +52,10 @@ rule membrane_variant_data:
     input:
         code=MEMBRANE_CODE,
     params:
-        cfg=membrane_variant_json,
+        # the membrane section with the variant's numerics overrides merged in
+        cfg=lambda w: json.dumps(
+            {"membrane": membrane_variant_config(config, w.variant)["membrane"]}, sort_keys=True
+        ),
     output:
         "results/variants/{variant}/{name}.csv",
     wildcard_constraints:
