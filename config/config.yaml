@@ -98,6 +98,8 @@ foundation:
     newton_max_iterations: 40   # semismooth Newton steps (bonded solve included) before raising
     friction_rtol: 1.0e-10      # g > tol max|u| joins, lambda < -tol max|lambda| leaves the
                                 # limiting set
+    cycle_multiplier_rtol: 1.0e-4  # a two-cycle of nodes at the limit is frozen limiting and
+                                   # accepted if their lambda >= -this max|lambda|
     band_fraction: 0.1    # converging measure: omega less a band of 1/10 of each side's extent
   grid_study: [[10, 30], [20, 60], [30, 90]]   # (n_x_contact, n_theta_contact), one scene per figure
   fields_dir: null        # directory for per-scene fields (.npz); null: none (set by the rules)

@@ -192,6 +192,8 @@ class Solution:
     newton_iterations: int  # linear solves (the bonded one included)
     active_set_iterations: int  # updates of the limiting map
     residual: float  # ‖R_S‖ at exit relative to ‖R_S(0)‖ (the edge loads)
+    cycle_nodes: int  # nodes of a two-cycle frozen as limiting (0: none)
+    multiplier_violation: float  # max(0, −min λ on the limiting set)/max|λ|
     history: list = field(default_factory=list)
 
     @property
@@ -409,31 +411,58 @@ class ContactSolver:
         friction condition fails anywhere (see module docstring): each step updates the
         limiting map from (g, λ) and takes one Newton step on it; it stops when the map is
         unchanged after a step that met the Newton tolerance (a step on a map without
-        limiting nodes is linear and exact)."""
+        limiting nodes is linear and exact).
+
+        Two-cycles: nodes at the limit (g ≈ 0 and λ ≈ 0) can flip sides at every step, the
+        discrete complementarity being degenerate there. Then the map is frozen with those
+        nodes limiting (the friction condition holds: g = 0 there), Newton converges on it,
+        and the solve is accepted only if their multipliers are ≥ −``cycle_multiplier_rtol``
+        max λ (reported as ``multiplier_violation``); otherwise it raises."""
         tol, rtol = self.cfg["friction_rtol"], self.cfg["newton_rtol"]
         max_it = self.cfg["newton_max_iterations"]
         limiting = np.zeros(self.n, dtype=bool)
         y, step = self.newton_step(np.zeros(self.rows_kept.size), limiting)
         history = [{"limiting": 0, "step": step}]
-        converged, changes = True, 0
+        maps = [limiting]
+        converged, changes, frozen = True, 0, 0
+        where = (f"(E_bar = {self.scene.E_bar}, a0 = {self.scene.a0}, nu_F = "
+                 f"{self.scene.nu_F}, grid {self.shape})")  # fmt: skip
         while True:
             U_loc, u, g, lam = self.state(y, limiting)
             g_tol = tol * max(float(np.abs(u).max()), 1e-300)
             lam_tol = tol * max(float(np.abs(lam).max()), 1e-300)
-            new = self.mirror((limiting & (lam >= -lam_tol)) | (~limiting & (g > g_tol)))
-            if converged and np.array_equal(new, limiting):
-                break
+            if frozen:
+                if converged:
+                    break
+                new = limiting
+            else:
+                new = self.mirror((limiting & (lam >= -lam_tol)) | (~limiting & (g > g_tol)))
+                if converged and np.array_equal(new, limiting):
+                    break
+                if len(maps) >= 2 and np.array_equal(new, maps[-2]):
+                    frozen = int((new != limiting).sum())
+                    new = new | limiting
             if len(history) >= max_it:
                 raise ConvergenceError(
-                    f"friction iteration not converged in {max_it} Newton steps: "
+                    f"friction iteration not converged in {max_it} Newton steps {where}: "
                     f"{int(new.sum())} limiting nodes, {int((new != limiting).sum())} changing, "
                     f"last relative step {step:.3g} (tolerance {rtol}), max g {g.max():.3g}"
                 )
             changes += int(not np.array_equal(new, limiting))
             limiting = new
+            maps.append(limiting)
             y, step = self.newton_step(y, limiting)
             converged = step <= rtol or not limiting.any()
             history.append({"limiting": int(limiting.sum()), "step": step})
+        lam_max = max(float(np.abs(lam).max()), 1e-300)
+        violation = float(max(0.0, -lam[limiting].min(initial=0.0)) / lam_max)
+        if frozen and (violation > self.cfg["cycle_multiplier_rtol"] or g[~limiting].max(
+            initial=-1.0) > g_tol):  # fmt: skip
+            raise ConvergenceError(
+                f"friction iteration cycles on {frozen} nodes {where}; with them limiting the "
+                f"multiplier reaches {-violation:.3g} max λ (tolerance "
+                f"{self.cfg['cycle_multiplier_rtol']}), max g off the map {g[~limiting].max():.3g}"
+            )
         R, _ = self.residual(y, limiting, jacobian=False)
         res = float(np.linalg.norm(R) / self.load_norm)
         fop = self.fop
@@ -449,7 +478,7 @@ class ContactSolver:
             multiplier=lam, weights=self.grid.weights(self.scene),
             band_weights=self.grid.weights(self.scene, self.cfg["band_fraction"]),
             newton_iterations=len(history), active_set_iterations=changes, residual=res,
-            history=history,
+            cycle_nodes=frozen, multiplier_violation=violation, history=history,
         )  # fmt: skip
 
 

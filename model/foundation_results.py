@@ -88,6 +88,8 @@ def measures(sol: Solution) -> dict[str, float]:
         "newton_iterations": sol.newton_iterations,
         "active_set_updates": sol.active_set_iterations,
         "residual": sol.residual,
+        "cycle_nodes": sol.cycle_nodes,
+        "multiplier_violation": sol.multiplier_violation,
         "n_x": sol.shape[0],
         "n_theta": sol.shape[1],
         "n_r": sol.shape[2],
@@ -117,7 +119,7 @@ COLUMNS = {
     "figure10": ("a0", ["total_stress", "stress_l2", "stress_l2_band", "shear_resultant"]),
 }  # fmt: skip
 DIAGNOSTICS = ["limiting_fraction", "newton_iterations", "active_set_updates", "residual",
-               "n_x", "n_theta", "n_r"]  # fmt: skip
+               "cycle_nodes", "multiplier_violation", "n_x", "n_theta", "n_r"]  # fmt: skip
 
 
 def figure_table(cfg: dict, figure: str) -> pd.DataFrame:

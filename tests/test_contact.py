@@ -18,7 +18,8 @@ from model.products import compute
 PAPER = dict(E_bar=10.0, nu_bar=0.0, a0=0.25, a=1.0, L=0.5, ell=0.25, h=1e-3, E=1e3, nu=0.25,
              nu_F=1.0, tau0=1.0, tau_max=2.0)  # fmt: skip
 SOLVER = dict(newton_rtol=1e-10, newton_max_iterations=40, friction_rtol=1e-10,
-              band_fraction=0.25, x_symmetric=False, limiting_variant="derived")  # fmt: skip
+              band_fraction=0.25, x_symmetric=False, limiting_variant="derived",
+              cycle_multiplier_rtol=1e-4)  # fmt: skip
 SHAPE = (9, 16, 6)  # ω̄: 5 × 5 nodes
 
 
