@@ -20,7 +20,11 @@ figure3:
 # reruns); 1e-9 absolute leaves room for a different BLAS/LU ordering. nu_F_error is a
 # difference of such values (same absolute noise); observed_order is log2 of a ratio of
 # differences ~1e-4, whose noise is ~1e-9/1e-4 = 1e-5, hence atol 1e-4. The belt and capstan
-# columns are closed forms (Brent to 1e-14).
+# columns are closed forms (Brent to 1e-14). Re-measured with the kinetic default, chord
+# Newton and refinement (two runs): nu_F and nu_F_error agree to 2e-15, observed_order to
+# 6e-10 (smallest differences ~1e-7). The columns asymptotic, finest_grid and how compare
+# exactly: the refinement decision (error > 1e-4, order outside [1.5, 2.5]) has margins far
+# above this noise on the default scenes.
 figure4:
   default: {rtol: 0.0, atol: 1.0e-9}
   columns:
