@@ -183,10 +183,10 @@ for name in ("figure4", "figure5", "figure6", "figure7", "sensitivity"):
 #    x¹ = l/2; error from 41×63 → 81×125 → 161×250); belt equation 0.1952620. Law (8) gives
 #    0.2037 ± 3e-4 (tightest gauge) and moves by ±0.02 with the gauge.
 # 2. *Consistently lower than the capstan value* (Figure 4): **reproduced** for every τ_max,
-#    by 0.05–0.06, in both readings (the membrane's weight and ϱV²).
+#    by 0.061–0.064 (kinetic) and 0.046–0.058 (law (8)): the membrane's weight and ϱV².
 # 3. *ϱ → 0 recovers 0.258* (Figure 5): **reproduced** exactly by the kinetic reading and
-#    the belt equation; law (8) stays above the capstan value at ϱ = 0 (the lateral tilt of
-#    u/|u| from the Poisson contraction).
+#    the belt equation (0.258127 at τ_max = 1.5); law (8) stays above the capstan value at
+#    ϱ = 0 (0.2701; the lateral tilt of u/|u| from the Poisson contraction).
 # 4. *A minimum of ν_F near c = 1/8* (Figure 6): **not reproduced** — ν_F falls steadily
 #    over c ∈ [0, 9/40] for all three τ_max (kinetic, errors < 1e-4 ≪ the trend; law (8)
 #    also falls on its finest grid).
