@@ -3,10 +3,13 @@
 
 Unknowns: the residual displacement (u¹, u²) on an n1 × n2 node grid over (0, l) × (−π/2, 0)
 (or over (0, l/2) with the symmetry rows u¹ = 0, ∂₁u² = 0 on x¹ = l/2), ν_F, and a slack λ.
-Rows (all from the generated module of `derivations.membrane`, see `equations_module`):
+Rows (all from the generated module of `derivations.membrane` or `derivations.membrane_kinetic`,
+see `equations_module`):
 
-- interior nodes: the two tangential equations (2) with f³ from (3) and the friction law (8),
-  regularised by (6)–(7) with ε; the x²-equation carries + λ (a uniform slack);
+- interior nodes: the two tangential equations (2) with f³ from (3) and the friction: the
+  kinetic reading f^β = −ν_F f³ v^β/|v| against the sliding velocity v = (0, V/ψ₂) (default),
+  or law (8) f^β = −ν_F f³ u^β/|u| regularised by (6)–(7) with ε; the x²-equation carries
+  + λ (a uniform slack);
 - x² = −π/2, 0 (corners included): zero shear and the traction τ^2_2 = τ0, τ_max;
   x¹ = 0, l: zero shear and τ^1_1 = 0 (Section 2.3's boundary conditions);
 - the gauge: the rigid rotation u² → u² + const is fixed by `gauge`: the corner value
@@ -19,9 +22,9 @@ Rows (all from the generated module of `derivations.membrane`, see `equations_mo
   of the balance (λ → 0 under refinement when the balance is the one the equations imply).
   ``balance="none"`` drops the row and λ: ν_F is then fixed by the discrete compatibility.
 
-Newton's method on the bordered sparse Jacobian [[J, ∂F/∂ν_F, w], [∂B/∂U, ∂B/∂ν_F, 0],
-[G, 0, 0]] (SciPy's sparse LU); it raises `NewtonError` with the residual history when it
-stalls or diverges.
+Newton's method on the bordered sparse Jacobian [[J, ∂F/∂ν_F, w], [G, 0, 0],
+[∂B/∂U, ∂B/∂ν_F, 0]] (SciPy's sparse LU, kept for chord steps while they contract); it raises
+`NewtonError` with the residual history when it stalls or diverges.
 """
 
 from __future__ import annotations
