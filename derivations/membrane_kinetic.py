@@ -1,6 +1,7 @@
-"""The kinetic reading of the friction in Section 2 (engineer M's adapter on engineer G's
-`derivations.membrane`): friction opposes the sliding velocity v = (0, V/ψ₂) instead of the
-displacement, f^β = −ν_F f³ v^β/|v| = −ν_F f³ (0, 1/ψ₂), in place of law (8).
+"""The kinetic reading of the friction in Section 2 (built on `derivations.membrane`; generated
+into `model/generated/membrane_<variant>_kinetic.py`, the solver's default): friction opposes
+the sliding velocity v = (0, V/ψ₂) instead of the displacement,
+f^β = −ν_F f³ v^β/|v| = −ν_F f³ (0, 1/ψ₂), in place of law (8).
 
 `kinetic_equations(variant)` is `derivations.membrane.membrane_equations(variant)` with that
 friction (same boundary rows and extras, ``nu_F_friction`` = f³ w_β v^β/|v| ψ₁ψ₂ for the
