@@ -23,6 +23,7 @@ include: "rules/common.smk"
 include: "rules/codegen.smk"
 include: "rules/experiment.smk"
 include: "rules/membrane.smk"
+include: "rules/foundation.smk"
 include: "rules/notebooks.smk"
 
 
