@@ -10,7 +10,7 @@ import sys
 import pandas as pd
 
 from figures.figure8 import panel
-from figures.style import plt, save
+from figures.style import plt, run
 
 
 def draw(data: pd.DataFrame):
@@ -21,11 +21,5 @@ def draw(data: pd.DataFrame):
     return fig
 
 
-def main(argv: list[str]) -> int:
-    source, *targets = argv
-    save(draw(pd.read_csv(source)), *targets)
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(run(draw))

@@ -11,7 +11,7 @@ import sys
 
 import pandas as pd
 
-from figures.style import plt, save
+from figures.style import plt, run
 
 JITTER_G = 0.6  # sideways spread of the repeats, so that equal readings stay visible
 
@@ -45,11 +45,5 @@ def draw(data: pd.DataFrame):
     return fig
 
 
-def main(argv: list[str]) -> int:
-    source, *targets = argv
-    save(draw(pd.read_csv(source)), *targets)
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(run(draw))

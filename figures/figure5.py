@@ -9,7 +9,7 @@ import sys
 
 import pandas as pd
 
-from figures.style import plt, save
+from figures.style import plt, run
 
 
 def method(data: pd.DataFrame) -> str:
@@ -47,11 +47,5 @@ def draw(data: pd.DataFrame):
                        r"Figure 5: $c = 0$, $E = 10^3$, $\nu = 1/4$, $V = 0.01$", belt=True)
 
 
-def main(argv: list[str]) -> int:
-    source, *targets = argv
-    save(draw(pd.read_csv(source)), *targets)
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(run(draw))

@@ -10,7 +10,7 @@ import sys
 import pandas as pd
 
 from figures.figure5 import draw_by_tau
-from figures.style import save
+from figures.style import run
 
 
 def draw(data: pd.DataFrame):
@@ -19,11 +19,5 @@ def draw(data: pd.DataFrame):
     return draw_by_tau(data, "c", xlabel, title)
 
 
-def main(argv: list[str]) -> int:
-    source, *targets = argv
-    save(draw(pd.read_csv(source)), *targets)
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(run(draw))

@@ -11,7 +11,7 @@ import sys
 
 import pandas as pd
 
-from figures.style import plt, save
+from figures.style import plt, run
 
 QUANTITIES = {
     "displacement": (r"$|\mathbf{u}|_{r=a}$", "displacement"),
@@ -57,11 +57,5 @@ def draw(data: pd.DataFrame):
     )  # fmt: skip
 
 
-def main(argv: list[str]) -> int:
-    source, *targets = argv
-    save(draw(pd.read_csv(source)), *targets)
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(run(draw))

@@ -10,7 +10,7 @@ import sys
 import pandas as pd
 
 from figures.figure8 import draw_pair
-from figures.style import save
+from figures.style import run
 
 
 def draw(data: pd.DataFrame):
@@ -20,11 +20,5 @@ def draw(data: pd.DataFrame):
     )  # fmt: skip
 
 
-def main(argv: list[str]) -> int:
-    source, *targets = argv
-    save(draw(pd.read_csv(source)), *targets)
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(run(draw))

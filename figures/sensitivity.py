@@ -9,7 +9,7 @@ import sys
 import pandas as pd
 
 from figures.figure5 import method
-from figures.style import plt, save
+from figures.style import plt, run
 
 LABELS = {"nu": r"Poisson's ratio $\nu$", "E": r"Young's modulus $E$", "V": r"speed $V$"}
 
@@ -30,11 +30,5 @@ def draw(data: pd.DataFrame):
     return fig
 
 
-def main(argv: list[str]) -> int:
-    source, *targets = argv
-    save(draw(pd.read_csv(source)), *targets)
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(run(draw))

@@ -1,11 +1,14 @@
-"""Shared matplotlib settings for every figure: Agg backend, readable fonts, PNG + PDF output."""
+"""Shared matplotlib settings for every figure: Agg backend, readable fonts, PNG + PDF output,
+and the command line every figure module shares: ``python -m figures.NAME IN.csv OUT...``."""
 
+import sys
 from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
 
 plt.rcParams.update(
     {
@@ -27,3 +30,12 @@ def save(fig, *paths: str | Path) -> None:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
         fig.savefig(path, bbox_inches="tight")
     plt.close(fig)
+
+
+def run(draw, argv: list[str] | None = None) -> int:
+    """Command line of a figure module: draw the CSV ``argv[0]`` into every later path."""
+    source, *targets = sys.argv[1:] if argv is None else argv
+    if not targets:
+        raise SystemExit("usage: python -m figures.NAME DATA.csv OUT.png [OUT.pdf ...]")
+    save(draw(pd.read_csv(source)), *targets)
+    return 0
