@@ -9,6 +9,11 @@ MEMBRANE_PRODUCTS = ["figure4", "figure5", "figure6", "figure7", "values", "sens
 MEMBRANE_FIGURES = ["figure4", "figure5", "figure6", "figure7", "sensitivity"]
 MEMBRANE_SCANS = ["figure4", "figure5", "figure6", "figure7", "sensitivity"]
 MEMBRANE_VARIANTS = sorted(config["membrane"]["variants"])
+# the entries of the membrane section each product reads (model/membrane_products.py)
+MEMBRANE_READS = {
+    **{name: ("scene", "numerics", name) for name in MEMBRANE_SCANS},
+    "values": ("scene", "numerics", "paper_grid", "variants", "extension"),
+}
 MEMBRANE_CODE = [
     "model/__main__.py",
     "model/products.py",
@@ -31,7 +36,7 @@ rule membrane_data:
     input:
         code=MEMBRANE_CODE,
     params:
-        cfg=section_json("membrane"),
+        cfg=lambda w: subsection_json("membrane", MEMBRANE_READS[w.name]),
     output:
         "results/{name}.csv",
     wildcard_constraints:
@@ -53,8 +58,8 @@ rule membrane_variant_data:
         code=MEMBRANE_CODE,
     params:
         # the membrane section with the variant's numerics overrides merged in
-        cfg=lambda w: json.dumps(
-            {"membrane": membrane_variant_config(config, w.variant)["membrane"]}, sort_keys=True
+        cfg=lambda w: subsection_json(
+            "membrane", MEMBRANE_READS[w.name], membrane_variant_config(config, w.variant)["membrane"]
         ),
     output:
         "results/variants/{variant}/{name}.csv",
