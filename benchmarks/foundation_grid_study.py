@@ -1,8 +1,8 @@
 """Grid-refinement study of Section 3.3 (one scene of each of Figures 8-10 on the grids of
 ``foundation.grid_study``): every measure of the figure tables, its relative change to the next
-finer grid, the observed order of convergence from the three finest grids, and the Richardson
-estimate of each grid's relative error (NaN where the three grids do not converge
-monotonically).
+finer grid, the observed order of convergence of every three consecutive grids (on the row of
+the finest), the Richardson limit from the three finest grids and each grid's relative error
+against it (NaN where the three grids do not converge monotonically), and the time per solve.
 
     python benchmarks/foundation_grid_study.py [--config config/config.yaml | --config-json J]
         --out results/foundation_grid_study.csv
@@ -38,18 +38,22 @@ def main(argv=None) -> int:
     start = time.perf_counter()
     table = grid_study(cfg)
     for col in ORDER_OF:
-        table[f"{col}_order"] = np.nan
-        table[f"{col}_error_estimate"] = np.nan
+        for suffix in ("order", "extrapolated", "error_estimate"):
+            table[f"{col}_{suffix}"] = np.nan
         for _, group in table.groupby("figure"):
-            tail = group.tail(3)
-            if len(tail) == 3:
-                h, v = tail["h_x"].to_numpy(), tail[col].to_numpy()
-                p = observed_order(h, v)
-                table.loc[tail.index, f"{col}_order"] = p
-                # Richardson: v(h) = v* + C h^p; the relative error of every grid against v*
+            h_all, v_all = group["h_x"].to_numpy(), group[col].to_numpy()
+            for k in range(2, len(group)):  # the order of every three consecutive grids
+                table.loc[group.index[k], f"{col}_order"] = observed_order(
+                    h_all[k - 2 : k + 1], v_all[k - 2 : k + 1]
+                )
+            if len(group) >= 3:
+                # Richardson from the three finest: v(h) = v* + C h^p; every grid against v*
+                h, v = h_all[-3:], v_all[-3:]
+                p = table.loc[group.index[-1], f"{col}_order"]
                 extrapolated = v[2] + (v[2] - v[1]) / ((h[1] / h[2]) ** p - 1)
-                table.loc[tail.index, f"{col}_error_estimate"] = np.abs(
-                    (v - extrapolated) / extrapolated
+                table.loc[group.index, f"{col}_extrapolated"] = extrapolated
+                table.loc[group.index, f"{col}_error_estimate"] = np.abs(
+                    (v_all - extrapolated) / extrapolated
                 )
     write_csv(table, args.out)
     print(f"grid study written to {args.out} in {time.perf_counter() - start:.1f} s",

@@ -102,4 +102,5 @@ foundation:
                                    # accepted if their lambda >= -this max|lambda|
     band_fraction: 0.1    # converging measure: omega less a band of 1/10 of each side's extent
   grid_study: [[10, 30], [20, 60], [30, 90]]   # (n_x_contact, n_theta_contact), one scene per figure
-  fields_dir: null        # directory for per-scene fields (.npz); null: none (set by the rules)
+  fields_dir: null        # directory for per-scene fields (.npz), "{figure}" replaced by the
+                          # figure name; null: none (set by the rules)

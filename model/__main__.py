@@ -1,9 +1,13 @@
-"""Command line: compute one product of model.products and write it as CSV.
+"""Command line: compute products of model.products and write them as CSV.
 
-    python -m model run NAME --out results/NAME.csv [--config FILE | --config-json JSON]
+    python -m model run NAME [NAME ...] --out results/NAME.csv [--out ...]
+        [--config FILE | --config-json JSON]
 
-``python -m model list`` names every product. Bad parameters exit with status 2 and a
-message naming the parameter; nothing is written then.
+Several products in one process (one ``--out`` per NAME, in order) share what they compute
+in common (e.g. Figures 9 and 10 solve the same scenes; `model.contact.solve_scene` memoises
+them). Every product is computed before any file is written. ``python -m model list`` names
+every product. Bad parameters exit with status 2 and a message naming the parameter; nothing
+is written then.
 """
 
 import argparse
@@ -21,9 +25,11 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m model", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     sub.add_parser("list", help="name every product")
-    run = sub.add_parser("run", help="compute one product and write it as CSV")
-    run.add_argument("name", choices=sorted(PRODUCTS))
-    run.add_argument("--out", required=True, help="CSV file to write")
+    run = sub.add_parser("run", help="compute products and write them as CSV")
+    run.add_argument("name", nargs="+", choices=sorted(PRODUCTS))
+    run.add_argument(
+        "--out", required=True, action="append", help="CSV file to write (one per NAME)"
+    )
     source = run.add_mutually_exclusive_group()
     source.add_argument("--config", default="config/config.yaml", help="YAML configuration")
     source.add_argument("--config-json", help="configuration sections as JSON (from Snakemake)")
@@ -34,21 +40,27 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{name}\t{product.compute}\tsections: {', '.join(product.sections)}")
         return 0
 
+    if len(args.out) != len(args.name):
+        parser.error(f"{len(args.name)} products but {len(args.out)} --out files")
     if args.config_json is not None:
         config = json.loads(args.config_json)
     else:
         with open(args.config) as f:
             config = yaml.safe_load(f)
-    start = time.perf_counter()
-    print(f"[model] computing {args.name} ...", file=sys.stderr, flush=True)
-    try:
-        table = compute(args.name, config)
-    except ParameterError as err:
-        print(f"[model] error: {err}", file=sys.stderr)
-        return 2
-    write_csv(table, args.out)
-    elapsed = time.perf_counter() - start
-    print(f"[model] wrote {args.out} ({len(table)} rows) in {elapsed:.2f} s", file=sys.stderr)
+    tables = []
+    for name in args.name:
+        start = time.perf_counter()
+        print(f"[model] computing {name} ...", file=sys.stderr, flush=True)
+        try:
+            tables.append(compute(name, config))
+        except ParameterError as err:
+            print(f"[model] error: {err}", file=sys.stderr)
+            return 2
+        elapsed = time.perf_counter() - start
+        print(f"[model] computed {name} in {elapsed:.2f} s", file=sys.stderr, flush=True)
+    for out, table in zip(args.out, tables, strict=True):
+        write_csv(table, out)
+        print(f"[model] wrote {out} ({len(table)} rows)", file=sys.stderr)
     return 0
 
 

@@ -17,6 +17,7 @@ force |∫_ω (T³₁ e_x + a⁻¹T³₂ e_θ) dω| (``shear_resultant``).
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import replace
 from pathlib import Path
 
@@ -131,9 +132,9 @@ def figure_table(cfg: dict, figure: str) -> pd.DataFrame:
     first, cols = COLUMNS[figure]
     rows = [{first: v, **{k: measures(sol)[k] for k in cols + DIAGNOSTICS}} for v, sol in solved]
     fields_dir = cfg["foundation"].get("fields_dir")
-    if fields_dir:  # only after every scene has converged
+    if fields_dir:  # only after every scene has converged; "{figure}" names the figure
         for v, sol in solved:
-            save_fields(sol, Path(fields_dir) / f"{figure}_{first}_{v:g}.npz")
+            save_fields(sol, Path(fields_dir.format(figure=figure)) / f"{figure}_{first}_{v:g}.npz")
     return pd.DataFrame(rows)
 
 
@@ -153,18 +154,20 @@ def figure10(cfg: dict) -> pd.DataFrame:
 
 
 def grid_study(cfg: dict) -> pd.DataFrame:
-    """One scene of each figure (the first of its scan) on every grid of
-    ``foundation.grid_study``; relative change of each measure to the next finer grid."""
+    """One scene of each figure on every grid of ``foundation.grid_study``; relative change of
+    each measure to the next finer grid, and the wall time of each solve (``solve_s``; from
+    cold caches unless the scene and grid were solved before in this process)."""
     solver, _ = numerics(cfg)
     rows = []
     for figure in ("figure8", "figure9", "figure10"):
         scan = scenes(cfg, figure)  # Fig. 8: stiffest Ē; Fig. 9: thinnest; Fig. 10: middle a₀
         value, scene = scan[{"figure8": -1, "figure9": 0, "figure10": len(scan) // 2}[figure]]
         for n_x, n_theta in cfg["foundation"]["grid_study"]:
+            start = time.perf_counter()
             sol = solve_scene(scene, grid_shape(scene, n_x, n_theta), solver)
             rows.append({"figure": figure, "value": value, "n_x_contact": n_x,
                          "n_theta_contact": n_theta, "h_x": 2 * scene.ell / n_x,
-                         **measures(sol)})  # fmt: skip
+                         "solve_s": time.perf_counter() - start, **measures(sol)})  # fmt: skip
     table = pd.DataFrame(rows)
     for col in ("displacement_l2", "shear_l2", "stress_l2", "displacement_l2_band",
                 "shear_l2_band", "stress_l2_band", "shear_resultant"):  # fmt: skip

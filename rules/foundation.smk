@@ -20,30 +20,57 @@ FOUNDATION_CODE = [
 ]
 
 
+# the foundation section, with the directory for the per-scene fields ("{figure}": the
+# figure's name)
+FOUNDATION_DATA_CFG = json.dumps(
+    {"foundation": {**config["foundation"], "fields_dir": "results/fields/{figure}"}},
+    sort_keys=True,
+)
+
+
 rule foundation_data:
+    # Figure 8 (the Ē scan)
     input:
         code=FOUNDATION_CODE,
     params:
-        # the foundation section, with the directory for the per-scene fields
-        cfg=lambda w: json.dumps(
-            {"foundation": {**config["foundation"], "fields_dir": f"results/fields/{w.name}"}},
-            sort_keys=True,
-        ),
+        cfg=lambda w: FOUNDATION_DATA_CFG,
     output:
-        csv="results/{name}.csv",
-        fields=directory("results/fields/{name}"),
-    wildcard_constraints:
-        name="|".join(FOUNDATION_FIGURES),
+        csv="results/figure8.csv",
+        fields=directory("results/fields/figure8"),
     log:
-        "logs/{name}.log",
+        "logs/figure8.log",
     conda:
         "../envs/paper.yaml"
     threads: 1
     resources:
         mem_mb=3000,
     shell:
-        "OPENBLAS_NUM_THREADS={threads} python -m model run {wildcards.name} "
+        "OPENBLAS_NUM_THREADS={threads} python -m model run figure8 "
         "--config-json '{params.cfg}' --out {output.csv} 2> {log}"
+
+
+rule foundation_data_a0:
+    # Figures 9 and 10 (the a0 scans) in one process: their scenes coincide, and each scene
+    # is solved once (model.contact.solve_scene memoises it).
+    input:
+        code=FOUNDATION_CODE,
+    params:
+        cfg=lambda w: FOUNDATION_DATA_CFG,
+    output:
+        csv9="results/figure9.csv",
+        csv10="results/figure10.csv",
+        fields9=directory("results/fields/figure9"),
+        fields10=directory("results/fields/figure10"),
+    log:
+        "logs/figure9_figure10.log",
+    conda:
+        "../envs/paper.yaml"
+    threads: 1
+    resources:
+        mem_mb=3000,
+    shell:
+        "OPENBLAS_NUM_THREADS={threads} python -m model run figure9 figure10 "
+        "--config-json '{params.cfg}' --out {output.csv9} --out {output.csv10} 2> {log}"
 
 
 rule foundation_figure:

@@ -6,6 +6,7 @@ import copy
 import json
 
 import numpy as np
+import pandas as pd
 import pytest
 import yaml
 
@@ -165,3 +166,30 @@ def test_fields_are_saved_for_the_notebook(tmp_path):
         n = 5 * 13  # ω̄ nodes on the 4 × 12 grid
         assert fields["u"].shape == (3, n) and fields["traction"].shape == (3, n)
         assert fields["limiting"].dtype == bool and fields["limiting"].any()
+
+
+def test_figures_9_and_10_in_one_process_solve_each_scene_once(tmp_path):
+    """``python -m model run figure9 figure10 --out A --out B``: both tables and each figure's
+    fields ("{figure}" in fields_dir) from one process, Figure 10 served by Figure 9's
+    solves (the memo of `solve_scene`); a missing --out is refused before any solve."""
+    import model.contact as contact
+
+    with open("config/config.yaml") as f:
+        cfg = {"foundation": copy.deepcopy(yaml.safe_load(f)["foundation"])}
+    cfg["foundation"]["numerics"].update(n_x_contact=4, n_theta_contact=12, band_fraction=0.25)
+    for name in ("figure9", "figure10"):
+        cfg["foundation"][name]["a0"] = [0.4, 0.6]
+    cfg["foundation"]["fields_dir"] = str(tmp_path / "fields" / "{figure}")
+    out9, out10 = tmp_path / "figure9.csv", tmp_path / "figure10.csv"
+    args = ["run", "figure9", "figure10", "--config-json", json.dumps(cfg)]
+    with pytest.raises(SystemExit):
+        cli.main([*args, "--out", str(out9)])
+    assert not out9.exists()
+    contact._solve_cached.cache_clear()
+    assert cli.main([*args, "--out", str(out9), "--out", str(out10)]) == 0
+    info = contact._solve_cached.cache_info()
+    assert (info.misses, info.hits) == (2, 2)
+    assert len(pd.read_csv(out9)) == len(pd.read_csv(out10)) == 2
+    for name in ("figure9", "figure10"):
+        saved = sorted(p.name for p in (tmp_path / "fields" / name).iterdir())
+        assert saved == [f"{name}_a0_0.4.npz", f"{name}_a0_0.6.npz"]
