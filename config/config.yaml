@@ -6,7 +6,7 @@ experiment:
   raw_data: data/table1_raw.csv   # raw repeats and the printed means of Table 1
   contact_angle_deg: 63.5         # theta = 127*pi/360 rad, the arm phantom's arc of contact
 
-# Section 2.3: membrane dragged over the rigid surface of revolution; Figures 4-7 (engineer M).
+# Section 2.3: membrane dragged over the rigid surface of revolution; Figures 4-7.
 membrane:
   scene:                  # the paper's baseline (Section 2.3)
     tau0: 1.0             # traction on the edge x2 = -pi/2 (the hanging end)

@@ -1,5 +1,5 @@
 # Section 2.3: the membrane on a rigid surface of revolution, Figures 4-7, the quoted values
-# and the sensitivity study (engineer M). One data rule and one drawing rule per product,
+# and the sensitivity study. One data rule and one drawing rule per product,
 # through the wildcard {name}; the same for each variant of membrane.variants (the numerics
 # overrides merged by model.membrane_products.variant_config) into results/variants/<v>/.
 

@@ -14,7 +14,7 @@ figure3:
   # As table1: ratios, logarithms and a mean of twenty numbers.
   default: {rtol: 1.0e-12, atol: 0.0}
 
-# Section 2.3 membrane products (engineer M). Each nu_F is Newton-converged to
+# Section 2.3 membrane products. Each nu_F is Newton-converged to
 # |d nu_F| < 1e-11 (membrane.numerics.newton_tol) and recomputed on the same grids, so a rerun
 # differs only by the Newton tolerance and sparse-LU round-off (measured: < 1e-12 between
 # reruns); 1e-9 absolute leaves room for a different BLAS/LU ordering. nu_F_error is a
