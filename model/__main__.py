@@ -6,8 +6,9 @@
 Several products in one process (one ``--out`` per NAME, in order) share what they compute
 in common (e.g. Figures 9 and 10 solve the same scenes; `model.contact.solve_scene` memoises
 them). Every product is computed before any file is written. ``python -m model list`` names
-every product. Bad parameters exit with status 2 and a message naming the parameter; nothing
-is written then.
+every product; ``python -m model json IN.csv OUT.json`` rewrites a product's CSV as one
+JSON object keyed by its first column (results/values.json). Bad parameters exit with
+status 2 and a message naming the parameter; nothing is written then.
 """
 
 import argparse
@@ -15,9 +16,10 @@ import json
 import sys
 import time
 
+import pandas as pd
 import yaml
 
-from model.products import PRODUCTS, compute, write_csv
+from model.products import PRODUCTS, compute, write_csv, write_json
 from model.validation import ParameterError
 
 
@@ -25,6 +27,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m model", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     sub.add_parser("list", help="name every product")
+    to_json = sub.add_parser("json", help="rewrite a product CSV as JSON keyed by its first column")
+    to_json.add_argument("source")
+    to_json.add_argument("target")
     run = sub.add_parser("run", help="compute products and write them as CSV")
     run.add_argument("name", nargs="+", choices=sorted(PRODUCTS))
     run.add_argument(
@@ -38,6 +43,9 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "list":
         for name, product in sorted(PRODUCTS.items()):
             print(f"{name}\t{product.compute}\tsections: {', '.join(product.sections)}")
+        return 0
+    if args.command == "json":
+        write_json(pd.read_csv(args.source), args.target)
         return 0
 
     if len(args.out) != len(args.name):

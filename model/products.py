@@ -7,6 +7,7 @@ and returns a pandas DataFrame; it must read only the sections it declares here.
 """
 
 import importlib
+import json
 import os
 import tempfile
 from dataclasses import dataclass
@@ -72,3 +73,17 @@ def write_csv(table: pd.DataFrame, path: str | Path) -> None:
         if os.path.exists(tmp):
             os.remove(tmp)
 
+
+
+def write_json(table: pd.DataFrame, path: str | Path) -> None:
+    """Write ``table`` to ``path`` atomically as one JSON object keyed by its first column
+    (which must be unique): ``{key: {column: value, ...}, ...}``."""
+    key = table.columns[0]
+    if table[key].duplicated().any():
+        raise ValueError(f"{path}: first column {key!r} is not unique; nothing written")
+    records = json.loads(table.set_index(key).to_json(orient="index", double_precision=15))
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(json.dumps(records, indent=2) + "\n")
+    os.replace(tmp, path)

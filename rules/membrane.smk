@@ -119,7 +119,24 @@ rule membrane_figure:
         "python -m figures.{wildcards.name} {input.data} {output.png} {output.pdf} 2> {log}"
 
 
-PAPER_OUTPUTS += [f"results/{n}.csv" for n in MEMBRANE_PRODUCTS]
+rule values_json:
+    input:
+        data="results/values.csv",
+        code=["model/__main__.py", "model/products.py"],
+    output:
+        "results/values.json",
+    log:
+        "logs/values_json.log",
+    conda:
+        "../envs/paper.yaml"
+    threads: 1
+    resources:
+        mem_mb=500,
+    shell:
+        "python -m model json {input.data} {output} 2> {log}"
+
+
+PAPER_OUTPUTS += [f"results/{n}.csv" for n in MEMBRANE_PRODUCTS] + rules.values_json.output
 PAPER_OUTPUTS += [f"results/{n}.{ext}" for n in MEMBRANE_FIGURES for ext in ("png", "pdf")]
 PAPER_OUTPUTS += [
     f"results/variants/{v}/{n}.{ext}"

@@ -1,5 +1,6 @@
 """Section 2.1: Table 1 recomputed from its raw repeats, and the checks on bad input."""
 
+import json
 import math
 import subprocess
 import sys
@@ -77,3 +78,14 @@ def test_cli_writes_nothing_on_bad_input(tmp_path):
     assert result.returncode == 2
     assert "contact angle theta" in result.stderr
     assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_json_rewrite_is_keyed_by_the_first_column(tmp_path):
+    source, target = tmp_path / "v.csv", tmp_path / "v.json"
+    source.write_text("name,value,error\nbaseline,0.19,1e-6\ncapstan,0.258,0.0\n")
+    cmd = [sys.executable, "-m", "model", "json", str(source), str(target)]
+    assert subprocess.run(cmd, capture_output=True).returncode == 0
+    assert json.loads(target.read_text()) == {
+        "baseline": {"value": 0.19, "error": 1e-6},
+        "capstan": {"value": 0.258, "error": 0.0},
+    }
