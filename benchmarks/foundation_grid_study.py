@@ -5,7 +5,10 @@ the finest), the Richardson limit from the three finest grids and each grid's re
 against it (NaN where the three grids do not converge monotonically), and the time per solve.
 
     python benchmarks/foundation_grid_study.py [--config config/config.yaml | --config-json J]
-        --out results/foundation_grid_study.csv
+        [--grids 10x60,10x120,...] --out results/foundation_grid_study.csv
+
+``--grids`` replaces ``foundation.grid_study`` (n_x_contact x n_theta_contact, comma-separated;
+e.g. the θ-only refinement of paper/errata.md, Section 3.3).
 """
 
 import argparse
@@ -23,25 +26,14 @@ ORDER_OF = ("displacement_l2", "shear_l2", "stress_l2", "displacement_l2_band", 
             "stress_l2_band", "shear_resultant")  # fmt: skip
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__)
-    source = parser.add_mutually_exclusive_group()
-    source.add_argument("--config", default="config/config.yaml")
-    source.add_argument("--config-json")
-    parser.add_argument("--out", required=True)
-    args = parser.parse_args(argv)
-    if args.config_json is not None:
-        cfg = json.loads(args.config_json)
-    else:
-        with open(args.config) as f:
-            cfg = yaml.safe_load(f)
-    start = time.perf_counter()
-    table = grid_study(cfg)
+def add_orders(table) -> None:
+    """Observed order, Richardson limit and error estimate of every measure, per figure, in
+    the θ-spacing (refined in every study; in the uniform ones h_x ∝ h_θ)."""
     for col in ORDER_OF:
         for suffix in ("order", "extrapolated", "error_estimate"):
             table[f"{col}_{suffix}"] = np.nan
         for _, group in table.groupby("figure"):
-            h_all, v_all = group["h_x"].to_numpy(), group[col].to_numpy()
+            h_all, v_all = group["h_theta"].to_numpy(), group[col].to_numpy()
             for k in range(2, len(group)):  # the order of every three consecutive grids
                 table.loc[group.index[k], f"{col}_order"] = observed_order(
                     h_all[k - 2 : k + 1], v_all[k - 2 : k + 1]
@@ -55,6 +47,27 @@ def main(argv=None) -> int:
                 table.loc[group.index, f"{col}_error_estimate"] = np.abs(
                     (v_all - extrapolated) / extrapolated
                 )
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__)
+    source = parser.add_mutually_exclusive_group()
+    source.add_argument("--config", default="config/config.yaml")
+    source.add_argument("--config-json")
+    parser.add_argument("--grids", help="grids replacing foundation.grid_study: 10x30,20x60,...")
+    parser.add_argument("--out", required=True)
+    args = parser.parse_args(argv)
+    if args.config_json is not None:
+        cfg = json.loads(args.config_json)
+    else:
+        with open(args.config) as f:
+            cfg = yaml.safe_load(f)
+    if args.grids:
+        grids = [[int(n) for n in g.split("x")] for g in args.grids.split(",")]
+        cfg = {**cfg, "foundation": {**cfg["foundation"], "grid_study": grids}}
+    start = time.perf_counter()
+    table = grid_study(cfg)
+    add_orders(table)
     write_csv(table, args.out)
     print(f"grid study written to {args.out} in {time.perf_counter() - start:.1f} s",
           file=sys.stderr)  # fmt: skip

@@ -101,6 +101,7 @@ foundation:
     cycle_multiplier_rtol: 1.0e-4  # a two-cycle of nodes at the limit is frozen limiting and
                                    # accepted if their lambda >= -this max|lambda|
     band_fraction: 0.1    # converging measure: omega less a band of 1/10 of each side's extent
-  grid_study: [[10, 30], [20, 60], [30, 90]]   # (n_x_contact, n_theta_contact), one scene per figure
+  grid_study: [[10, 30], [20, 60], [30, 90], [40, 120]]  # (n_x_contact, n_theta_contact), one
+                          # scene per figure; 40 x 120: ~7 GB, minutes (paper/errata.md)
   fields_dir: null        # directory for per-scene fields (.npz), "{figure}" replaced by the
                           # figure name; null: none (set by the rules)

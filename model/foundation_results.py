@@ -167,6 +167,7 @@ def grid_study(cfg: dict) -> pd.DataFrame:
             sol = solve_scene(scene, grid_shape(scene, n_x, n_theta), solver)
             rows.append({"figure": figure, "value": value, "n_x_contact": n_x,
                          "n_theta_contact": n_theta, "h_x": 2 * scene.ell / n_x,
+                         "h_theta": math.pi / 2 / n_theta,
                          "solve_s": time.perf_counter() - start, **measures(sol)})  # fmt: skip
     table = pd.DataFrame(rows)
     for col in ("displacement_l2", "shear_l2", "stress_l2", "displacement_l2_band",

@@ -197,20 +197,40 @@ for label, sc in (("paper scene, nu_F = 1", scene), ("nu_F = 1e4, tau_max = tau0
 # ## Grid refinement
 #
 # `benchmarks/foundation_grid_study.py` writes `results/foundation_grid_study.csv`: one scene
-# of each figure on three grids (10 × 30, 20 × 60, 30 × 90 intervals over $\bar\omega$), the
-# relative change to the next finer grid, the observed order and the Richardson estimate of
-# each grid's error. Shown here when present. Measured (paper/errata.md): first-order
-# convergence capped by the $r^{-1/2}$ traction singularity at $\partial\omega$; the 1 %
-# criterion between the figure grid and the next is not met (‖u‖: 9.8 % at Ē = 10); the
-# $L^2$ norm of the shear does not converge; the resultant shear force changes by 2 %.
+# of each figure (Fig. 8: Ē = 100; Fig. 9: a₀ = ¼; Fig. 10: a₀ = ½) on four uniform grids
+# (10 × 30, 20 × 60, 30 × 90, 40 × 120 intervals over $\bar\omega$), the relative change to
+# the next finer grid, the observed order of every three consecutive grids, the Richardson
+# limit from the three finest and each grid's error against it, and the time per solve.
+# Shown here when present. Measured (paper/errata.md, "Section 3.3: foundation numerics"):
+#
+# - **The 1 % criterion is not met, and no affordable grid meets it.** ‖u‖ changes by 9.8 %
+#   from the figure grid (20 × 60) to 30 × 90 at Ē = 10 (28 % at Ē = 100), and by 5.4 %
+#   (16 %) from 30 × 90 to 40 × 120; observed order 0.85–1.15 and falling, so the uniform
+#   Richardson limit is not trustworthy. The resultant shear force changes by 0.97 % (Ē = 10)
+#   but 6.2 % (Ē = 100) from 30 × 90 to 40 × 120; the $L^2$ norm of the shear grows under
+#   refinement at Ē = 10 (the edge singularity).
+# - **The error is in θ.** At fixed θ-spacing, refining x and r (20 × 60 → 40 × 60) moves ‖u‖
+#   by 0.15 % (Ē = 10); refining θ alone (20 × 60 → 20 × 120) by 11.8 %. With θ refined alone
+#   (10 × 60 … 10 × 480, `--grids 10x60,10x120,10x240,10x480`) the order in θ is 1.2–1.5 and
+#   ‖u‖ still changes by 1.8 % (Ē = 10) and 5.8 % (Ē = 100) from 10 × 240 to 10 × 480; the
+#   θ-extrapolation puts the figure grid's ‖u‖ about 17 % (Ē = 10) and 70 % (Ē = 100) above
+#   its limit. The trends (i)–(iv) are larger and keep their direction on every grid. A
+#   stretching in x and r (which keeps the θ-DFT) would not help ‖u‖; a θ-stretching would
+#   break the DFT.
+# - **Cost.** One solve: 0.4 s (10 × 30), 2–4 s (20 × 60), 12–25 s (30 × 90), 47–91 s and
+#   7 GB (40 × 120), growing like $n^{4.5}$ (dense reduced system on ω); 21 scenes on 30 × 90
+#   take about 7 minutes (4.5 on 2 cores), beyond the 2-minute budget, and meeting 1 % for ‖u‖
+#   would need ≥ 480 θ-intervals with n_x ≥ 20 (a 16 GB dense response matrix; 65 GB for the
+#   next finer grid). The figure grid stays 20 × 60.
 
 # %%
 study = RESULTS / "foundation_grid_study.csv"
 if study.is_file():
     g = pd.read_csv(study)
     for measure in ("displacement_l2", "shear_l2", "shear_l2_band", "shear_resultant"):
-        show = ["figure", "value", "n_x_contact", measure, f"{measure}_change",
-                f"{measure}_order", f"{measure}_error_estimate"]  # fmt: skip
+        show = ["figure", "value", "n_x_contact", "n_theta_contact", "solve_s", measure,
+                f"{measure}_change", f"{measure}_order", f"{measure}_extrapolated",
+                f"{measure}_error_estimate"]  # fmt: skip
         print(g[[c for c in show if c in g.columns]].to_string(index=False), "\n")
 else:
     print("results/foundation_grid_study.csv not present (run the workflow)")

@@ -104,9 +104,9 @@ rule foundation_grid_study:
         "logs/foundation_grid_study.log",
     conda:
         "../envs/paper.yaml"
-    threads: 1
+    threads: 2
     resources:
-        mem_mb=6000,
+        mem_mb=9000,  # 7.2 GB measured (max RSS) with the 40 x 120 grid
     shell:
         "OPENBLAS_NUM_THREADS={threads} python benchmarks/foundation_grid_study.py "
         "--config-json '{params.cfg}' --out {output} 2> {log}"
