@@ -13,7 +13,9 @@
 
     OPENBLAS_NUM_THREADS=1 python benchmarks/foundation_benchmark.py \
         --out results/foundation_benchmark.csv [--repeats 3] [--figure-repeats 1] \
-        [--regression-repeats 3] [--workflow-repeats 3] [--skip-solver]
+        [--regression-repeats 3] [--separate-repeats 3] [--workflow-repeats 3] [--skip-solver]
+
+(a count of 0 skips that part). The rules' ``python`` is the interpreter running this script.
 """
 
 import argparse
@@ -88,6 +90,7 @@ def snakemake_figures() -> None:
         [PYTHON, "-m", "snakemake", "--cores", "2", *[f"results/{n}.csv" for n in FIGURES],
          "--allowed-rules", *rules, "--forcerun", *rules],
         check=True, capture_output=True,
+        env={**os.environ, "PATH": f"{os.path.dirname(PYTHON)}{os.pathsep}{os.environ['PATH']}"},
     )  # fmt: skip
 
 
@@ -98,6 +101,7 @@ def main(argv=None) -> int:
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--figure-repeats", type=int, default=1)
     parser.add_argument("--regression-repeats", type=int, default=3)
+    parser.add_argument("--separate-repeats", type=int, default=3)
     parser.add_argument("--workflow-repeats", type=int, default=3)
     parser.add_argument("--skip-solver", action="store_true", help="only the process timings")
     args = parser.parse_args(argv)
@@ -158,19 +162,23 @@ def main(argv=None) -> int:
         )
 
     runs = [regression_durations() for _ in range(args.regression_repeats)]
-    for name in FIGURES:
+    for name in FIGURES if runs else ():
         t = [r[name] for r in runs]
         row(f"regression test, {name} (pytest --durations)", shape,
             (statistics.median(t), min(t), max(t)), len(runs))  # fmt: skip
-    t = [sum(r.values()) for r in runs]
-    row("regression test, figures 8-10", shape, (statistics.median(t), min(t), max(t)), len(runs))
-    cfg_json = json.dumps({"foundation": cfg["foundation"]})
-    with tempfile.TemporaryDirectory() as tmp:
-        row("workflow data, one process per figure, 2 at a time", shape,
-            timed(lambda: separate_processes(cfg_json, tmp), args.workflow_repeats),
-            args.workflow_repeats)  # fmt: skip
-    row("workflow data, snakemake --cores 2 (Figures 9+10 one rule)", shape,
-        timed(snakemake_figures, args.workflow_repeats), args.workflow_repeats)  # fmt: skip
+    if runs:
+        t = [sum(r.values()) for r in runs]
+        row("regression test, figures 8-10", shape, (statistics.median(t), min(t), max(t)),
+            len(runs))  # fmt: skip
+    if args.separate_repeats:
+        cfg_json = json.dumps({"foundation": cfg["foundation"]})
+        with tempfile.TemporaryDirectory() as tmp:
+            row("workflow data, one process per figure, 2 at a time", shape,
+                timed(lambda: separate_processes(cfg_json, tmp), args.separate_repeats),
+                args.separate_repeats)  # fmt: skip
+    if args.workflow_repeats:
+        row("workflow data, snakemake --cores 2 (Figures 9+10 one rule)", shape,
+            timed(snakemake_figures, args.workflow_repeats), args.workflow_repeats)  # fmt: skip
     write_csv(pd.DataFrame(rows), args.out)
     return 0
 
