@@ -21,12 +21,11 @@ FOUNDATION_CODE = [
 ]
 
 
-# the foundation section, with the directory for the per-scene fields ("{figure}": the
-# figure's name)
-FOUNDATION_DATA_CFG = json.dumps(
-    {"foundation": {**config["foundation"], "fields_dir": "results/fields/{figure}"}},
-    sort_keys=True,
-)
+# Each data rule's params are only the entries of the foundation section it reads, with the
+# directory for the per-scene fields ("{figure}": the figure's name), so that a change to
+# another figure's entries does not rerun it.
+FOUNDATION_VALUES = {**config["foundation"], "fields_dir": "results/fields/{figure}"}
+FOUNDATION_READS = ("scene", "numerics", "fields_dir")
 
 
 rule foundation_data:
@@ -34,7 +33,7 @@ rule foundation_data:
     input:
         code=FOUNDATION_CODE,
     params:
-        cfg=lambda w: FOUNDATION_DATA_CFG,
+        cfg=subsection_json("foundation", (*FOUNDATION_READS, "figure8"), FOUNDATION_VALUES),
     output:
         csv="results/figure8.csv",
         fields=directory("results/fields/figure8"),
@@ -56,7 +55,9 @@ rule foundation_data_a0:
     input:
         code=FOUNDATION_CODE,
     params:
-        cfg=lambda w: FOUNDATION_DATA_CFG,
+        cfg=subsection_json(
+            "foundation", (*FOUNDATION_READS, "figure9", "figure10"), FOUNDATION_VALUES
+        ),
     output:
         csv9="results/figure9.csv",
         csv10="results/figure10.csv",
