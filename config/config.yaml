@@ -68,7 +68,7 @@ membrane:
     V: [0.0, 0.01, 0.1, 0.5, 1.0]
 
 # Section 3.3: shell-membrane on the elastic foundation with static friction; Figures 8-10
-# (engineer S). Paper's values; model/foundation.py and model/contact.py.
+# Paper's values; model/foundation.py and model/contact.py.
 foundation:
   scene:                  # fixed for all experiments (Section 3.3)
     nu_F: 1.0             # coefficient of friction of Hypothesis 1, > 0

@@ -27,7 +27,7 @@
 # carry $\tau_0$ ($\theta = -\pi/2$) and $\tau_{\max}$ ($\theta = 0$) and are free at $x = \pm\ell$.
 # Where $g < 0$ the bonded shell equations hold; where $g = 0$ the limiting-equilibrium
 # equations, which are the Euler–Lagrange equations of the energy with the constraint active
-# (engineer F's derivation, `derivations/shell.py`; the generated residuals in `model/generated/`).
+# (the derivation in `derivations/shell.py`; the generated residuals in `model/generated/`).
 #
 # **How this reproduction solves it** (`model/foundation.py`, `model/contact.py`):
 #

@@ -1,5 +1,5 @@
 # Section 3.3: the shell-membrane on the elastic foundation with static friction, Figures 8-10
-# and the grid-refinement study (engineer S). Data: one rule for Figure 8, one for Figures 9
+# and the grid-refinement study. Data: one rule for Figure 8, one for Figures 9
 # and 10 together (the same scenes, solved once); one drawing rule per figure.
 # OPENBLAS_NUM_THREADS = threads: the dense LU of the reduced system must not oversubscribe
 # the cores when two rules run at once.

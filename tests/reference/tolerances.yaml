@@ -51,7 +51,7 @@ sensitivity:
 values:
   # value/error as the figures (nu_F from Newton to 1e-11, belt/capstan closed forms)
   default: {rtol: 0.0, atol: 1.0e-9}
-# Section 3.3 (engineer S). The solve is direct (θ-DFT + dense LU) and the semismooth Newton
+# Section 3.3. The solve is direct (θ-DFT + dense LU) and the semismooth Newton
 # stops after a step below 1e-10 relative, which on these scenes is ~1e-15 (quadratic
 # convergence): two runs on this machine agree to 3e-14 relative in every measure. rtol 1e-9
 # leaves room for another BLAS/LU ordering; residual is itself round-off (~1e-13, relative to
