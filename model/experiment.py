@@ -68,6 +68,15 @@ def agrees_at_printed_precision(value: float, printed: str) -> bool:
     return rounded == Decimal(printed)
 
 
+def readings(config: dict) -> tuple[pd.DataFrame, float, np.ndarray, np.ndarray]:
+    """The raw table, theta (rad), the applied masses and the (mass x repeat) readings, from
+    the ``experiment`` config section: what Table 1 and Figure 3 both start from."""
+    section = config["experiment"]
+    theta = contact_angle(section)
+    raw = load_raw_table(section["raw_data"])
+    return raw, theta, raw["applied_mass_g"].to_numpy(), raw[repeat_columns(raw)].to_numpy()
+
+
 def table1(config: dict) -> pd.DataFrame:
     """Table 1 recomputed from its raw repeats: one row per applied mass.
 
@@ -75,20 +84,15 @@ def table1(config: dict) -> pd.DataFrame:
     whether the recomputation agrees with it at the printed precision, the tension ratio of
     every repeat and of the mean, and the capstan coefficient of friction of the mean.
     """
-    section = config["experiment"]
-    theta = contact_angle(section)
-    raw = load_raw_table(section["raw_data"])
-    repeats = repeat_columns(raw)
-    readings = raw[repeats].to_numpy()
-    mass = raw["applied_mass_g"].to_numpy()
-    out = pd.DataFrame({"applied_mass_g": mass, "n_repeats": len(repeats)})
-    out["mean_g"] = readings.mean(axis=1)
-    out["std_g"] = readings.std(axis=1, ddof=1)
+    raw, theta, mass, tension = readings(config)
+    out = pd.DataFrame({"applied_mass_g": mass, "n_repeats": tension.shape[1]})
+    out["mean_g"] = tension.mean(axis=1)
+    out["std_g"] = tension.std(axis=1, ddof=1)
     out["printed_mean_g"] = raw["printed_mean_g"].astype(float)
     pairs = zip(out["mean_g"], raw["printed_mean_g"], strict=True)
     out["mean_agrees_with_printed"] = [agrees_at_printed_precision(m, p) for m, p in pairs]
-    for k in range(1, len(repeats) + 1):
-        out[f"tension_ratio_repeat_{k}"] = readings[:, k - 1] / mass
+    for k in range(1, tension.shape[1] + 1):
+        out[f"tension_ratio_repeat_{k}"] = tension[:, k - 1] / mass
     out["tension_ratio"] = out["mean_g"] / mass
     out["mu_capstan"] = capstan_mu(out["tension_ratio"].to_numpy(), theta)
     out["theta_rad"] = theta
@@ -103,12 +107,8 @@ def figure3_data(config: dict) -> pd.DataFrame:
     ratio exp(mu_bar theta) that eq. (1) predicts for one coefficient mu_bar fitted to all
     repeats (least squares in ln(delta_tau), i.e. the mean of ln(delta_tau) / theta).
     """
-    section = config["experiment"]
-    theta = contact_angle(section)
-    raw = load_raw_table(section["raw_data"])
-    repeats = repeat_columns(raw)
-    mass = raw["applied_mass_g"].to_numpy()
-    ratios = raw[repeats].to_numpy() / mass[:, None]
+    _, theta, mass, tension = readings(config)
+    ratios = tension / mass[:, None]
     mu_bar = float(np.mean(capstan_mu(ratios, theta)))
     frames = [
         pd.DataFrame(
@@ -119,7 +119,7 @@ def figure3_data(config: dict) -> pd.DataFrame:
                 "tension_ratio": ratios[:, k - 1],
             }
         )
-        for k in range(1, len(repeats) + 1)
+        for k in range(1, ratios.shape[1] + 1)
     ]
     frames.append(
         pd.DataFrame(
