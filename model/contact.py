@@ -43,6 +43,7 @@ from __future__ import annotations
 
 import functools
 import importlib
+import itertools
 import math
 from dataclasses import dataclass, field, replace
 
@@ -50,7 +51,7 @@ import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sps
 
-from model.fd import Grid
+from model.fd import NodeGrid
 from model.foundation import (
     ModeSolver,
     Scene,
@@ -73,38 +74,82 @@ def shell_module(case: str, variant: str = "derived"):
     return importlib.import_module(f"model.generated.shell_{case}_{variant}")
 
 
-class ContactGrid:
-    """The foundation nodes the shell rows read: x and θ over ω̄ and one node beyond, r over the
-    top four layers (the one-sided ∂_r stencil), with the same spacing as the foundation grid.
+def shell_theta_nodes(n: int, growth: float = 0.0, max_spacing: int = 1) -> np.ndarray:
+    """The shell's θ-nodes on ω̄ as indices 0 … n of the foundation's θ-nodes there: spacing
+    min(max_spacing, ⌊1 + growth·d⌋) foundation spacings at d spacings from the nearer loaded
+    edge θ = −π/2, 0 (every node at the edges, graded towards the middle; growth = 0: every
+    node). Halving the foundation's spacing together with ``growth`` halves every spacing."""
+    if growth < 0 or max_spacing < 1:
+        raise ValueError(f"shell grading growth {growth} < 0 or max_spacing {max_spacing} < 1")
+    left = [0]
+    while True:
+        step = min(int(max_spacing), int(1 + growth * left[-1]))
+        if left[-1] + step > n / 2:
+            break
+        left.append(left[-1] + step)
+    nodes = sorted(set(left) | {n - p for p in left})
+    last = left[-1]
+    if n - 2 * last > 1.5 * step and n - 2 * last >= 2:
+        nodes = sorted(set(nodes) | {n // 2})  # no middle interval above 1.5 times its neighbours
+    return np.asarray(nodes)
 
-    ``derivative(m)`` is the local grid's D_m, except that at the nodes of ω̄ on r = a the
-    tangential part of m is differenced on ω itself (`model.fd.Grid` over ω̄, one-sided at ∂ω):
-    D_m = T_t D_n with t the (x, θ) and n the r part of m. Duck-types `model.fd.Grid` for
-    `model.operator.DiscreteOperator`.
+
+def hat_loads(fine: np.ndarray, nodes: np.ndarray) -> np.ndarray:
+    """P[m, q]: the piecewise-linear interpolant on ``nodes`` (a subset of the increasing
+    ``fine``) of the values at ``nodes``, at the points ``fine`` (rows sum to 1)."""
+    P = np.zeros((fine.size, nodes.size))
+    for q in range(nodes.size):
+        P[:, q] = np.interp(fine, nodes, np.eye(nodes.size)[q])
+    return P
+
+
+def trapezoid_weights(axis: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    """w_i = ∫_lo^hi φ_i dt for the hat functions φ_i of the nodes ``axis``: the quadrature of
+    the piecewise-linear interpolant over [lo, hi] (the trapezoidal rule if lo, hi are nodes)."""
+    fine = np.union1d(axis, [lo, hi])
+    fine = fine[(fine >= lo) & (fine <= hi)]
+    P = hat_loads(fine, axis)
+    seg = np.diff(fine)
+    return 0.5 * (seg @ P[:-1] + seg @ P[1:])
+
+
+class ContactGrid:
+    """The unknowns the shell rows read: the foundation's nodes at x over ω̄, θ at the shell's
+    θ-nodes ``jt`` (`shell_theta_nodes`: every foundation node, or with ``grading`` G > 0 a
+    graded subset, 1 + G·d foundation spacings apart at d radians from the nearer loaded edge,
+    at most ``max_spacing``), and r over the top four layers (the one-sided ∂_r stencil).
+
+    ``derivative(m)`` = T_t D_n, t the (x, θ) and n the r part of m: D_n the r-differences of
+    the foundation grid; T_t, at the nodes of ω̄ on r = a, the tangential differences on the
+    shell's grid ω̄ itself (`model.fd.NodeGrid`, one-sided at ∂ω: the shell ends at ∂ω, its
+    strain is not differenced across it), and zero at the other nodes (no row is evaluated
+    there). Duck-types `model.fd.Grid` for `model.operator.DiscreteOperator`.
+
+    The load y on the shell nodes reaches the foundation's r = a nodes of ω̄ between them as its
+    piecewise-linear interpolant in θ, ``P`` (`hat_loads`; P = I without grading).
     """
 
     ndim = 3
 
-    def __init__(self, scene: Scene, shape: tuple[int, int, int]):
+    def __init__(self, scene: Scene, shape: tuple[int, int, int], grading=0.0, max_spacing=1):
         full = foundation_grid(scene, shape)
         x, th, r = full.axes
         hx, hth, _ = full.h
         ix = np.flatnonzero(np.abs(x) <= scene.ell + 1e-9 * hx)
-        jt = np.flatnonzero((th >= -math.pi / 2 - 1e-9 * hth) & (th <= 1e-9 * hth))
+        jt_all = np.flatnonzero((th >= -math.pi / 2 - 1e-9 * hth) & (th <= 1e-9 * hth))
         if not (np.isclose(x[ix[0]], -scene.ell) and np.isclose(x[ix[-1]], scene.ell)):
             raise ValueError(f"x = ±ell = ±{scene.ell} are not nodes of the grid {shape}")
-        if not (np.isclose(th[jt[0]], -math.pi / 2) and np.isclose(th[jt[-1]], 0.0)):
+        if not (np.isclose(th[jt_all[0]], -math.pi / 2) and np.isclose(th[jt_all[-1]], 0.0)):
             raise ValueError(f"θ = −π/2 and θ = 0 are not nodes of the grid {shape}")
         if shape[2] < 4:
             raise ValueError(f"{shape[2]} nodes in r; the one-sided stencils need 4")
-        self.full, self.ix, self.jt = full, ix, jt
-        self.local = Grid(
-            (x[ix[0] - 1], th[jt[0] - 1], r[-4]),
-            (x[ix[-1] + 1], th[jt[-1] + 1], r[-1]),
-            (ix.size + 2, jt.size + 2, 4),
-        )
-        self.omega = Grid((-scene.ell, -math.pi / 2), (scene.ell, 0.0), (ix.size, jt.size))
-        ii, jj = np.meshgrid(np.arange(ix.size) + 1, np.arange(jt.size) + 1, indexing="ij")
+        growth = grading * hth  # spacing 1 + grading·d foundation spacings at d radians
+        jt = jt_all[shell_theta_nodes(jt_all.size - 1, growth, max_spacing)]
+        self.full, self.ix, self.jt, self.jt_all = full, ix, jt, jt_all
+        self.P = hat_loads(th[jt_all], th[jt])
+        self.local = NodeGrid((x[ix], th[jt], r[-4:]))
+        self.omega = NodeGrid((x[ix], th[jt]))
+        ii, jj = np.meshgrid(np.arange(ix.size), np.arange(jt.size), indexing="ij")
         self.surface = np.ravel_multi_index(
             (ii.ravel(), jj.ravel(), np.full(ii.size, 3)), self.local.shape
         )
@@ -119,17 +164,13 @@ class ContactGrid:
         if index not in self._cache:
             t = tuple(i for i in index if i < 2)
             n = index.count(2)
-            D = self.local.derivative(index)
+            D = self.local.derivative((2,) * n)
             if t:
-                keep = np.ones(self.size)
-                keep[self.surface] = 0.0
                 embed = sps.csr_matrix(
                     (np.ones(self.surface.size), (self.surface, np.arange(self.surface.size))),
                     shape=(self.size, self.surface.size),
                 )
-                T = sps.diags(keep) @ self.local.derivative(t)
-                T = T + embed @ self.omega.derivative(t) @ embed.T
-                D = sps.csr_matrix(T @ self.local.derivative((2,) * n)) if n else T.tocsr()
+                D = sps.csr_matrix(embed @ self.omega.derivative(t) @ embed.T @ D)
             self._cache[index] = D
         return self._cache[index]
 
@@ -150,24 +191,14 @@ class ContactGrid:
         }
 
     def weights(self, scene: Scene, band: float = 0.0) -> np.ndarray:
-        """Trapezoidal weights of ∫_ω f dω = ∫∫ f a dθ dx at the ω̄ nodes; with ``band`` > 0
-        the integral over ω less a band of that fraction of each side's extent along ∂ω
-        (its edges must be nodes)."""
-        x, th = self.omega.axes
+        """Weights of ∫_ω f dω = ∫∫ f a dθ dx at the ω̄ nodes (`trapezoid_weights`); with
+        ``band`` > 0 the integral over ω less a band of that fraction of each side's extent
+        along ∂ω."""
         w = []
-        for axis, lo, hi in ((x, -scene.ell, scene.ell), (th, -math.pi / 2, 0.0)):
+        for axis, lo, hi in zip(self.omega.axes, (-scene.ell, -math.pi / 2), (scene.ell, 0.0),
+                                strict=True):  # fmt: skip
             d = band * (hi - lo)
-            inside = (axis >= lo + d - 1e-9) & (axis <= hi - d + 1e-9)
-            k = np.flatnonzero(inside)
-            if band > 0 and not (
-                np.isclose(axis[k[0]], lo + d) and np.isclose(axis[k[-1]], hi - d)
-            ):
-                raise ValueError(f"band {band}: its edges are not grid nodes")
-            wk = np.zeros(axis.size)
-            step = axis[1] - axis[0]
-            wk[k] = step
-            wk[k[0]] = wk[k[-1]] = step / 2
-            w.append(wk)
+            w.append(trapezoid_weights(axis, lo + d, hi - d))
         return scene.a * np.outer(w[0], w[1]).ravel()
 
 
@@ -218,7 +249,8 @@ class ContactSolver:
         self.scene, self.shape = scene, tuple(shape)
         self.cfg = solver_cfg
         self.symmetric = bool(solver_cfg["x_symmetric"])
-        self.grid = ContactGrid(scene, self.shape)
+        grading = (solver_cfg.get("shell_grading", 0.0), solver_cfg.get("shell_max_spacing", 1))
+        self.grid = ContactGrid(scene, self.shape, *grading)
         g = self.grid
         # the bonded rows (and the multiplier) always derived: the printed bonded rows agree
         # (up to a factor −a on Norm); the limiting rows of either variant
@@ -325,11 +357,14 @@ class ContactSolver:
         # θ index 0 shifted by θ index jt[q] (θ-translation invariance)
         c_l, node_l = np.divmod(self.used, g.size)
         i_l, j_l, k_l = g.local.multi_index(node_l)
-        theta_l = g.jt[0] - 1 + j_l
+        theta_l = g.jt[j_l]
         self.Z = np.empty((self.used.size, len(sources) * nto))
-        for q in range(nto):
-            shift = (theta_l - g.jt[q]) % self.shape[1]
-            self.Z[:, q::nto] = resp[shift, c_l, i_l, k_l]
+        for q in range(nto):  # the load of shell node q: its hat over the foundation's nodes
+            m = np.flatnonzero(g.P[:, q])
+            shift = (theta_l[:, None] - g.jt_all[m][None, :]) % self.shape[1]
+            self.Z[:, q::nto] = np.einsum(
+                "ums,m->us", resp[shift, c_l[:, None], i_l[:, None], k_l[:, None]], g.P[m, q]
+            )
         if self.Z.shape[1] != self.rows_kept.size:
             raise ValueError(f"{self.Z.shape[1]} loads but {self.rows_kept.size} rows")
         pos = self.row_pos[idx_b]
@@ -484,7 +519,7 @@ class ContactSolver:
 
 @functools.lru_cache(maxsize=16)
 def responses(scene: Scene, shape: tuple, sources: tuple) -> np.ndarray:
-    """resp[j, c', i_l, k_l, σ]: the foundation's response at the local node (x index i_l,
+    """resp[j, c', i_l, k_l, σ]: the foundation's response at the node (x index ix[i_l],
     θ offset j, layer k_l from r = a − 3h_r), component c', to the load σ = ((c, i, w), ...):
     w on row c of the r = a node (x index ix[i], θ index 0). One θ-DFT solve for all loads.
     A₀ is linear in Ē at fixed ν̄ off its Dirichlet rows, so the response for Ē is this one
@@ -497,7 +532,7 @@ def responses(scene: Scene, shape: tuple, sources: tuple) -> np.ndarray:
         for c, i, w in parts:
             rhs[c, g.ix[i], n_r - 1, sigma] += w
     rhs = rhs.reshape(ms.n2, len(sources))
-    xs = np.arange(g.ix[0] - 1, g.ix[-1] + 2)
+    xs = g.ix
     c, i, k = np.meshgrid(np.arange(3), xs, np.arange(n_r - 4, n_r), indexing="ij")
     rows = ((c * n_x + i) * n_r + k).ravel()
     U_hat = ms.solve_hat(rhs.astype(complex), rows=rows)
@@ -519,15 +554,15 @@ def local_to_full(grid: ContactGrid) -> np.ndarray:
     """Full-grid unknown index of every local unknown (stacked like the ContactGrid's)."""
     il, jl, kl = grid.local.multi_index(np.arange(grid.size))
     n_r = grid.full.shape[2]
-    node = np.ravel_multi_index(
-        (grid.ix[0] - 1 + il, grid.jt[0] - 1 + jl, n_r - 4 + kl), grid.full.shape
-    )
+    node = np.ravel_multi_index((grid.ix[il], grid.jt[jl], n_r - 4 + kl), grid.full.shape)
     return np.concatenate([k * grid.full.size + node for k in range(3)])
 
 
 def monolithic_solve(scene: Scene, shape: tuple, solver_cfg: dict, limiting: np.ndarray):
-    """Reference: Newton on the full 3-D sparse system (A₀ rows off ω̄, shell rows on ω̄) for
-    a fixed limiting map, each step a sparse direct solve. Returns the full field U."""
+    """Reference: Newton on the full 3-D sparse system for a fixed limiting map, each step a
+    sparse direct solve: A₀ rows off ω̄, the shell rows at the shell nodes of ω̄, and at the
+    other nodes of ω̄ on r = a (a graded shell grid) A₀'s traction row equal to the θ-
+    interpolant of the traction rows at the shell nodes (`ContactGrid.P`). Returns U."""
     from scipy.sparse.linalg import spsolve
 
     from model.foundation import foundation_system, linear_matrix
@@ -541,6 +576,21 @@ def monolithic_solve(scene: Scene, shape: tuple, solver_cfg: dict, limiting: np.
     P = sps.csr_matrix(
         (np.ones(cols.size), (np.arange(cols.size), cols)), shape=(cols.size, A0.shape[0])
     )
+    A0 = A0.tocsr()
+    nf, n_r = g.full.size, g.full.shape[2]
+    between = np.setdiff1d(np.arange(g.jt_all.size), np.searchsorted(g.jt_all, g.jt))
+    def row(k, i, j):  # A₀'s row of component k at the r = a node (x index i, θ index j)
+        return k * nf + np.ravel_multi_index((i, j, n_r - 1), g.full.shape)
+
+    tie_rows, ties = [], []
+    for k, i, m in itertools.product(range(3), g.ix, between):
+        tie_rows.append(row(k, i, g.jt_all[m]))
+        ties.append(A0[tie_rows[-1]] - sum(
+            g.P[m, q] * A0[row(k, i, g.jt[q])] for q in np.flatnonzero(g.P[m])))  # fmt: skip
+    tie_rows = np.asarray(tie_rows, dtype=int)
+    A0 = A0.tolil()
+    if ties:
+        A0[tie_rows] = sps.vstack(ties)
     U = np.zeros(A0.shape[0])
     for case_map in (np.zeros_like(limiting), limiting):  # bonded start, then the given map
         for _ in range(solver_cfg["newton_max_iterations"]):

@@ -15,6 +15,7 @@ end); mixed derivatives are Kronecker products of the 1-D first-derivative opera
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -207,3 +208,94 @@ class Grid:
         if name not in names:
             raise ValueError(f"unknown coordinate {name!r}; this grid has {names}")
         return names.index(name)
+
+
+def stencil_weights(x0: float, nodes: np.ndarray, order: int) -> np.ndarray:
+    """Weights w with Σ w_j f(nodes_j) ≈ f^(order)(x0), exact for polynomials of degree
+    < len(nodes): the moment conditions Σ w_j (x_j − x0)^p/p! = δ_p,order (a small
+    Vandermonde system, in units of the stencil's width)."""
+    d = np.asarray(nodes, dtype=float) - x0
+    scale = np.abs(d).max()
+    p = np.arange(d.size)
+    V = (d / scale)[None, :] ** p[:, None] / np.array([math.factorial(k) for k in p])[:, None]
+    rhs = (p == order).astype(float)
+    return np.linalg.solve(V, rhs) / scale**order
+
+
+def diff_matrix_nodes(x: np.ndarray, order: int) -> sps.csr_matrix:
+    """1-D derivative matrix of ``order`` 0, 1 or 2 on the increasing nodes x (non-periodic):
+    the three-point Lagrange stencils (i−1, i, i+1) inside, (0, 1, 2) and (0, 1, 2, 3) one-sided
+    at the ends (second order on any grid for ∂, on smoothly graded grids for ∂²; on a uniform
+    grid the stencils of `diff_matrix_1d`)."""
+    x = np.asarray(x, dtype=float)
+    n = x.size
+    if n < MIN_NODES:
+        raise ValueError(f"{n} nodes; second-order stencils need at least {MIN_NODES}")
+    if not np.all(np.diff(x) > 0):
+        raise ValueError("nodes must be strictly increasing")
+    if order == 0:
+        return sps.identity(n, format="csr")
+    if order not in (1, 2):
+        raise ValueError(f"derivative order {order} not in (0, 1, 2)")
+    width = order + 2
+    rows, cols, vals = [], [], []
+    for i in range(n):
+        if 0 < i < n - 1:
+            idx = np.arange(i - 1, i + 2)
+        elif i == 0:
+            idx = np.arange(width)
+        else:
+            idx = np.arange(n - width, n)
+        rows += [i] * idx.size
+        cols += list(idx)
+        vals += list(stencil_weights(x[i], x[idx], order))
+    return sps.csr_matrix((vals, (rows, cols)), shape=(n, n))
+
+
+@dataclass(frozen=True, eq=False)
+class NodeGrid:
+    """Tensor-product grid on given increasing node coordinates per direction (non-periodic),
+    the counterpart of `Grid` for graded grids: same flat C ordering, ``derivative(m)`` from
+    `diff_matrix_nodes`."""
+
+    axes: tuple
+
+    def __post_init__(self):
+        axes = tuple(np.asarray(a, dtype=float) for a in self.axes)
+        if len(axes) not in (1, 2, 3):
+            raise ValueError(f"grid dimension {len(axes)} not in (1, 2, 3)")
+        object.__setattr__(self, "axes", axes)
+
+    @property
+    def ndim(self) -> int:
+        return len(self.axes)
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return tuple(a.size for a in self.axes)
+
+    @property
+    def size(self) -> int:
+        return int(np.prod(self.shape))
+
+    @functools.cached_property
+    def coords(self) -> tuple[np.ndarray, ...]:
+        mesh = np.meshgrid(*self.axes, indexing="ij")
+        return tuple(np.ascontiguousarray(m.ravel()) for m in mesh)
+
+    @functools.cache  # noqa: B019 (one grid per solver; the matrices are reused)
+    def derivative(self, index: tuple[int, ...]) -> sps.csr_matrix:
+        """CSR matrix D_m of ∂^m, m a sorted tuple of 0-based directions of length ≤ 2."""
+        index = tuple(sorted(index))
+        if len(index) > 2 or any(not 0 <= i < self.ndim for i in index):
+            raise ValueError(f"multi-index {index} not of order ≤ 2 in {self.ndim} dimensions")
+        out = None
+        for i, a in enumerate(self.axes):
+            order = index.count(i)
+            f = diff_matrix_nodes(a, order) if order else sps.identity(a.size, format="csr")
+            out = f if out is None else sps.kron(out, f, format="csr")
+        return sps.csr_matrix(out)
+
+    def multi_index(self, flat) -> tuple[np.ndarray, ...]:
+        """Per-direction node indices of flat node numbers."""
+        return np.unravel_index(np.asarray(flat), self.shape)

@@ -11,7 +11,14 @@ import pytest
 import yaml
 
 from model import __main__ as cli
-from model.contact import ContactSolver, ConvergenceError, local_to_full, monolithic_solve
+from model.contact import (
+    ContactSolver,
+    ConvergenceError,
+    local_to_full,
+    monolithic_solve,
+    shell_theta_nodes,
+    trapezoid_weights,
+)
 from model.foundation import Scene, grid_shape
 from model.foundation_results import resultants
 from model.products import compute
@@ -47,6 +54,40 @@ def test_reduced_solve_equals_monolithic_solve(limiting_full):
     u = np.stack([U[k * n + surface] for k in range(3)])
     rel = np.abs(u - sol.u).max() / np.abs(u).max()
     assert rel < 1e-11, f"reduced and monolithic solutions differ by {rel:.3g}"
+
+
+GRADED = dict(shell_grading=4.0, shell_max_spacing=3)  # 8 of the 13 θ-nodes of ω̄ on (9, 48, 6)
+
+
+def test_graded_shell_reduced_solve_equals_monolithic_solve():
+    """With the shell on a graded subset of the foundation's θ-nodes (loads interpolated in θ
+    between them), the reduced solve is still the monolithic solve of that system."""
+    shape = (9, 48, 6)
+    solver, sol = solve(shape=shape, **GRADED)
+    assert solver.grid.jt.size == 8 and sol.limiting.any() and not sol.limiting.all()
+    U = monolithic_solve(sol.scene, shape, {**SOLVER, **GRADED}, sol.limiting)
+    cols = local_to_full(solver.grid)
+    surface = cols[: solver.grid.size][solver.grid.surface]
+    n = solver.grid.full.size
+    u = np.stack([U[k * n + surface] for k in range(3)])
+    rel = np.abs(u - sol.u).max() / np.abs(u).max()
+    assert rel < 1e-11, f"reduced and monolithic solutions differ by {rel:.3g}"
+
+
+def test_shell_theta_nodes_are_graded_from_both_loaded_edges():
+    assert np.array_equal(shell_theta_nodes(12), np.arange(13))
+    nodes = shell_theta_nodes(960, 0.25, 8)
+    steps = np.diff(nodes)
+    assert nodes[0] == 0 and nodes[-1] == 960 and steps.max() <= 8
+    assert np.array_equal(steps, steps[::-1]) and steps[0] == steps[1] == 1
+    assert np.all(steps[1:] / steps[:-1] <= 2) and np.all(steps[:-1] / steps[1:] <= 2)
+
+
+def test_trapezoid_weights_integrate_the_interpolant_over_sub_intervals():
+    axis = np.array([0.0, 0.1, 0.3, 0.6, 1.0])
+    assert np.allclose(trapezoid_weights(axis, 0.0, 1.0), [0.05, 0.15, 0.25, 0.35, 0.2])
+    w = trapezoid_weights(axis, 0.2, 0.8)
+    assert abs(w @ (2 * axis + 1) - (0.8**2 - 0.2**2 + 0.6)) < 1e-14  # linear: exact
 
 
 def test_solution_has_the_x_symmetry(limiting_full):

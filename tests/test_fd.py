@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from derivations.jet import multi_indices
-from model.fd import Grid, diff_matrix_1d
+from model.fd import Grid, NodeGrid, diff_matrix_1d, diff_matrix_nodes
 
 GRIDS = [
     Grid((0.0,), (1.5,), (7,)),
@@ -181,3 +181,40 @@ def test_validation_errors():
         g.where(x3="min")
     with pytest.raises(ValueError, match="order 3"):
         diff_matrix_1d(5, 0.1, 3)
+
+
+# -- graded grids (model.fd.NodeGrid): the shell's θ-grid of Section 3.3 -----------------------
+GRADED = np.concatenate([[0.0], np.cumsum([1, 1, 2, 3, 4, 4, 3, 2, 1, 1])]) / 22.0
+
+
+def test_node_stencils_equal_the_uniform_ones_on_uniform_nodes():
+    x = np.linspace(0.0, 1.5, 7)
+    for order in (1, 2):
+        diff = diff_matrix_nodes(x, order) - diff_matrix_1d(7, 0.25, order)
+        assert abs(diff).max() < 1e-12
+
+
+@pytest.mark.parametrize("order", [1, 2])
+def test_node_stencils_are_exact_on_quadratics_not_cubics(order):
+    D = diff_matrix_nodes(GRADED, order)
+    x = GRADED
+    exact = {1: (2 * x, 3 * x**2), 2: (2 + 0 * x, 6 * x)}[order]
+    assert np.abs(D @ x**2 - exact[0]).max() < 1e-9
+    assert np.abs(D @ x**3 - exact[1]).max() > 1e-3
+
+
+def test_node_first_derivative_is_second_order_on_a_graded_grid():
+    """Refining a graded grid by halving every spacing: ∂ converges at order 2 (∂² at order 1
+    where the spacing jumps: the three-point stencil's (h₊ − h₋)u'''/3)."""
+    err = []
+    for k in (1, 2, 4, 8):
+        x = np.concatenate([[0.0], np.cumsum(np.repeat(np.diff(GRADED), k))]) / k
+        err.append(np.abs(diff_matrix_nodes(x, 1) @ np.sin(3 * x) - 3 * np.cos(3 * x)).max())
+    orders = np.log2(np.array(err[:-1]) / np.array(err[1:]))
+    assert np.all(np.abs(orders - 2) < 0.2), orders
+
+
+def test_node_grid_mixed_derivative_is_the_kronecker_product():
+    g = NodeGrid((GRADED, np.linspace(-1.0, 2.0, 5)))
+    X, Y = g.coords
+    assert np.abs(g.derivative((0, 1)) @ (X**2 * Y**2) - 4 * X * Y).max() < 1e-9
