@@ -51,7 +51,7 @@ import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sps
 
-from model.fd import NodeGrid
+from model.fd import graded_grid
 from model.foundation import (
     ModeSolver,
     Scene,
@@ -74,11 +74,12 @@ def shell_module(case: str, variant: str = "derived"):
     return importlib.import_module(f"model.generated.shell_{case}_{variant}")
 
 
-def shell_theta_nodes(n: int, growth: float = 0.0, max_spacing: int = 1) -> np.ndarray:
-    """The shell's θ-nodes on ω̄ as indices 0 … n of the foundation's θ-nodes there: spacing
-    min(max_spacing, ⌊1 + growth·d⌋) foundation spacings at d spacings from the nearer loaded
-    edge θ = −π/2, 0 (every node at the edges, graded towards the middle; growth = 0: every
-    node). Halving the foundation's spacing together with ``growth`` halves every spacing."""
+def graded_nodes(n: int, growth: float = 0.0, max_spacing: int = 1, middle=False) -> np.ndarray:
+    """The shell's nodes along one side of ω̄ as indices 0 … n of the foundation's nodes there:
+    spacing min(max_spacing, ⌊1 + growth·d⌋) foundation spacings at d spacings from the nearer
+    edge (every node at the edges, graded towards the middle; growth = 0: every node), the
+    middle node n/2 included if ``middle``. Halving the foundation's spacing together with
+    ``growth`` halves every spacing."""
     if growth < 0 or max_spacing < 1:
         raise ValueError(f"shell grading growth {growth} < 0 or max_spacing {max_spacing} < 1")
     left = [0]
@@ -89,7 +90,9 @@ def shell_theta_nodes(n: int, growth: float = 0.0, max_spacing: int = 1) -> np.n
         left.append(left[-1] + step)
     nodes = sorted(set(left) | {n - p for p in left})
     last = left[-1]
-    if n - 2 * last > 1.5 * step and n - 2 * last >= 2:
+    if middle and n % 2:
+        raise ValueError(f"{n} intervals: the middle is not a node")
+    if middle or (n - 2 * last > 1.5 * step and n - 2 * last >= 2):
         nodes = sorted(set(nodes) | {n // 2})  # no middle interval above 1.5 times its neighbours
     return np.asarray(nodes)
 
@@ -114,41 +117,45 @@ def trapezoid_weights(axis: np.ndarray, lo: float, hi: float) -> np.ndarray:
 
 
 class ContactGrid:
-    """The unknowns the shell rows read: the foundation's nodes at x over ω̄, θ at the shell's
-    θ-nodes ``jt`` (`shell_theta_nodes`: every foundation node, or with ``grading`` G > 0 a
-    graded subset, 1 + G·d foundation spacings apart at d radians from the nearer loaded edge,
-    at most ``max_spacing``), and r over the top four layers (the one-sided ∂_r stencil).
+    """The unknowns the shell rows read: the foundation's nodes at the shell's nodes of ω̄,
+    x at ``ix`` and θ at ``jt`` (`graded_nodes`: every foundation node, or with ``grading``
+    (G_x, G_θ) graded subsets, 1 + G·d foundation spacings apart at distance d (length, radians)
+    from the nearer edge, at most ``max_spacing``), and r over the top four layers (the
+    one-sided ∂_r stencil).
 
     ``derivative(m)`` = T_t D_n, t the (x, θ) and n the r part of m: D_n the r-differences of
     the foundation grid; T_t, at the nodes of ω̄ on r = a, the tangential differences on the
-    shell's grid ω̄ itself (`model.fd.NodeGrid`, one-sided at ∂ω: the shell ends at ∂ω, its
+    shell's grid ω̄ itself (`model.fd.graded_grid`, one-sided at ∂ω: the shell ends at ∂ω, its
     strain is not differenced across it), and zero at the other nodes (no row is evaluated
     there). Duck-types `model.fd.Grid` for `model.operator.DiscreteOperator`.
 
     The load y on the shell nodes reaches the foundation's r = a nodes of ω̄ between them as its
-    piecewise-linear interpolant in θ, ``P`` (`hat_loads`; P = I without grading).
+    piecewise-linear interpolant, ``Px`` ⊗ ``P`` (`hat_loads`; the identity without grading);
+    ``ix_all``, ``jt_all`` are all the foundation's nodes of ω̄.
     """
 
     ndim = 3
 
-    def __init__(self, scene: Scene, shape: tuple[int, int, int], grading=0.0, max_spacing=1):
+    def __init__(self, scene: Scene, shape, grading=(0.0, 0.0), max_spacing=1):
         full = foundation_grid(scene, shape)
         x, th, r = full.axes
         hx, hth, _ = full.h
-        ix = np.flatnonzero(np.abs(x) <= scene.ell + 1e-9 * hx)
+        ix_all = np.flatnonzero(np.abs(x) <= scene.ell + 1e-9 * hx)
         jt_all = np.flatnonzero((th >= -math.pi / 2 - 1e-9 * hth) & (th <= 1e-9 * hth))
-        if not (np.isclose(x[ix[0]], -scene.ell) and np.isclose(x[ix[-1]], scene.ell)):
+        if not (np.isclose(x[ix_all[0]], -scene.ell) and np.isclose(x[ix_all[-1]], scene.ell)):
             raise ValueError(f"x = ±ell = ±{scene.ell} are not nodes of the grid {shape}")
         if not (np.isclose(th[jt_all[0]], -math.pi / 2) and np.isclose(th[jt_all[-1]], 0.0)):
             raise ValueError(f"θ = −π/2 and θ = 0 are not nodes of the grid {shape}")
         if shape[2] < 4:
             raise ValueError(f"{shape[2]} nodes in r; the one-sided stencils need 4")
-        growth = grading * hth  # spacing 1 + grading·d foundation spacings at d radians
-        jt = jt_all[shell_theta_nodes(jt_all.size - 1, growth, max_spacing)]
-        self.full, self.ix, self.jt, self.jt_all = full, ix, jt, jt_all
+        g_x, g_t = grading  # spacing 1 + G·d foundation spacings at distance d
+        ix = ix_all[graded_nodes(ix_all.size - 1, g_x * hx, max_spacing, middle=True)]
+        jt = jt_all[graded_nodes(jt_all.size - 1, g_t * hth, max_spacing)]
+        self.full, self.ix, self.jt, self.ix_all, self.jt_all = full, ix, jt, ix_all, jt_all
+        self.Px = hat_loads(x[ix_all], x[ix])
         self.P = hat_loads(th[jt_all], th[jt])
-        self.local = NodeGrid((x[ix], th[jt], r[-4:]))
-        self.omega = NodeGrid((x[ix], th[jt]))
+        self.local = graded_grid((x[ix], th[jt], r[-4:]))
+        self.omega = graded_grid((x[ix], th[jt]))
         ii, jj = np.meshgrid(np.arange(ix.size), np.arange(jt.size), indexing="ij")
         self.surface = np.ravel_multi_index(
             (ii.ravel(), jj.ravel(), np.full(ii.size, 3)), self.local.shape
@@ -249,8 +256,8 @@ class ContactSolver:
         self.scene, self.shape = scene, tuple(shape)
         self.cfg = solver_cfg
         self.symmetric = bool(solver_cfg["x_symmetric"])
-        grading = (solver_cfg.get("shell_grading", 0.0), solver_cfg.get("shell_max_spacing", 1))
-        self.grid = ContactGrid(scene, self.shape, *grading)
+        grading = tuple(solver_cfg.get("shell_grading", (0.0, 0.0)))
+        self.grid = ContactGrid(scene, self.shape, grading, solver_cfg.get("shell_max_spacing", 1))
         g = self.grid
         # the bonded rows (and the multiplier) always derived: the printed bonded rows agree
         # (up to a factor −a on Norm); the limiting rows of either variant
@@ -308,9 +315,12 @@ class ContactSolver:
         g = self.grid
         nxo = g.ix.size
         i_node = np.arange(self.n) // g.jt.size
+        def hat(c, i, sign=1.0):  # the load of shell x-node i on the foundation's x-nodes
+            return tuple((c, int(p), sign * float(g.Px[p, i])) for p in np.flatnonzero(g.Px[:, i]))
+
         if not self.symmetric:
             self.half = np.ones(self.n, dtype=bool)
-            sources = tuple(((c, i, 1.0),) for c in range(3) for i in range(nxo))
+            sources = tuple(hat(c, i) for c in range(3) for i in range(nxo))
             return sources, np.arange(self.m)
         if nxo % 2 == 0:
             raise ValueError("the x-symmetric solve needs x = 0 to be a node")
@@ -319,9 +329,9 @@ class ContactSolver:
         sources = []
         for c in range(3):
             sign = -1.0 if c == 0 else 1.0
-            sources += [((c, i, 1.0), (c, nxo - 1 - i, sign)) for i in range(center)]
+            sources += [hat(c, i) + hat(c, nxo - 1 - i, sign) for i in range(center)]
             if c != 0:
-                sources.append(((c, center, 1.0),))
+                sources.append(hat(c, center))
         odd_slot = [0, 1, 1, 1, None, None]  # per layout entry: inner, T0, Tmax, free, corners
         rows = []
         for (pos, _), odd in zip(self.layout, odd_slot, strict=True):
@@ -358,6 +368,7 @@ class ContactSolver:
         c_l, node_l = np.divmod(self.used, g.size)
         i_l, j_l, k_l = g.local.multi_index(node_l)
         theta_l = g.jt[j_l]
+        i_l = np.searchsorted(g.ix_all, g.ix[i_l])  # the responses are on all x-nodes of ω̄
         self.Z = np.empty((self.used.size, len(sources) * nto))
         for q in range(nto):  # the load of shell node q: its hat over the foundation's nodes
             m = np.flatnonzero(g.P[:, q])
@@ -578,15 +589,19 @@ def monolithic_solve(scene: Scene, shape: tuple, solver_cfg: dict, limiting: np.
     )
     A0 = A0.tocsr()
     nf, n_r = g.full.size, g.full.shape[2]
-    between = np.setdiff1d(np.arange(g.jt_all.size), np.searchsorted(g.jt_all, g.jt))
-    def row(k, i, j):  # A₀'s row of component k at the r = a node (x index i, θ index j)
-        return k * nf + np.ravel_multi_index((i, j, n_r - 1), g.full.shape)
+    interp = np.kron(g.Px, g.P)  # ω̄'s foundation nodes (x-major) from the shell nodes
+    shell = np.kron(np.isin(g.ix_all, g.ix), np.isin(g.jt_all, g.jt))
 
+    def row(k, f):  # A₀'s row of component k at the r = a node f of ω̄ (x-major)
+        i, j = np.divmod(f, g.jt_all.size)
+        return k * nf + np.ravel_multi_index((g.ix_all[i], g.jt_all[j], n_r - 1), g.full.shape)
+
+    shell_nodes = np.flatnonzero(shell)
     tie_rows, ties = [], []
-    for k, i, m in itertools.product(range(3), g.ix, between):
-        tie_rows.append(row(k, i, g.jt_all[m]))
-        ties.append(A0[tie_rows[-1]] - sum(
-            g.P[m, q] * A0[row(k, i, g.jt[q])] for q in np.flatnonzero(g.P[m])))  # fmt: skip
+    for k, f in itertools.product(range(3), np.flatnonzero(~shell)):
+        tie_rows.append(row(k, f))
+        near = np.flatnonzero(interp[f])
+        ties.append(A0[tie_rows[-1]] - sum(interp[f, q] * A0[row(k, shell_nodes[q])] for q in near))
     tie_rows = np.asarray(tie_rows, dtype=int)
     A0 = A0.tolil()
     if ties:

@@ -61,9 +61,11 @@ def diff_matrix_1d(n: int, h: float, order: int, periodic: bool = False) -> sps.
 
 @dataclass(frozen=True)
 class Grid:
-    """Uniform node grid on the box [lower, upper] with ``shape`` nodes per direction.
+    """Node grid on the box [lower, upper] with ``shape`` nodes per direction, uniform unless
+    ``nodes[i]`` gives direction i's increasing coordinates (from lower[i] to upper[i]; a
+    graded grid, differenced by `diff_matrix_nodes`).
 
-    ``periodic[i]`` makes direction i periodic with period upper[i] − lower[i].
+    ``periodic[i]`` makes direction i periodic with period upper[i] − lower[i] (uniform).
     Coordinate names are ``x1, x2, x3`` (1-based, as in the generated modules).
     """
 
@@ -71,6 +73,7 @@ class Grid:
     upper: tuple
     shape: tuple
     periodic: tuple = ()
+    nodes: tuple = ()
 
     def __post_init__(self):
         set_ = object.__setattr__
@@ -87,6 +90,16 @@ class Grid:
         set_(self, "upper", tuple(float(v) for v in self.upper))
         set_(self, "shape", tuple(int(n) for n in self.shape))
         set_(self, "periodic", periodic)
+        nodes = tuple(None if a is None else tuple(float(v) for v in a) for a in self.nodes)
+        set_(self, "nodes", nodes or (None,) * ndim)
+        for i, a in enumerate(self.nodes):
+            if a is None:
+                continue
+            if periodic[i] or len(a) != self.shape[i] or not np.all(np.diff(a) > 0):
+                raise ValueError(f"direction x{i + 1}: nodes must be {self.shape[i]} increasing "
+                                 "coordinates of a non-periodic direction")  # fmt: skip
+            if not np.allclose([a[0], a[-1]], [self.lower[i], self.upper[i]]):
+                raise ValueError(f"direction x{i + 1}: nodes must run from lower to upper")
         for i, (lo, hi, n, p) in enumerate(
             zip(self.lower, self.upper, self.shape, self.periodic, strict=True)
         ):
@@ -110,17 +123,20 @@ class Grid:
 
     @property
     def h(self) -> tuple[float, ...]:
-        """Node spacing per direction."""
+        """Node spacing per direction (the smallest one of a graded direction)."""
         return tuple(
-            (hi - lo) / (n if p else n - 1)
-            for lo, hi, n, p in zip(self.lower, self.upper, self.shape, self.periodic, strict=True)
+            (hi - lo) / (n if p else n - 1) if a is None else float(np.diff(a).min())
+            for lo, hi, n, p, a in zip(
+                self.lower, self.upper, self.shape, self.periodic, self.nodes, strict=True
+            )
         )
 
     @property
     def axes(self) -> tuple[np.ndarray, ...]:
         """1-D node coordinates per direction."""
         return tuple(
-            lo + h * np.arange(n) for lo, h, n in zip(self.lower, self.h, self.shape, strict=True)
+            lo + h * np.arange(n) if a is None else np.array(a)
+            for lo, h, n, a in zip(self.lower, self.h, self.shape, self.nodes, strict=True)
         )
 
     @functools.cached_property
@@ -136,9 +152,12 @@ class Grid:
         if len(index) > 2 or any(not 0 <= i < self.ndim for i in index):
             raise ValueError(f"multi-index {index} not of order ≤ 2 in {self.ndim} dimensions")
         factors = [
-            diff_matrix_1d(n, h, index.count(i), p)
-            for i, (n, h, p) in enumerate(zip(self.shape, self.h, self.periodic, strict=True))
-        ]
+            diff_matrix_1d(n, h, index.count(i), p) if a is None
+            else diff_matrix_nodes(np.array(a), index.count(i))
+            for i, (n, h, p, a) in enumerate(
+                zip(self.shape, self.h, self.periodic, self.nodes, strict=True)
+            )
+        ]  # fmt: skip
         out = factors[0]
         for f in factors[1:]:
             out = sps.kron(out, f, format="csr")
@@ -252,50 +271,12 @@ def diff_matrix_nodes(x: np.ndarray, order: int) -> sps.csr_matrix:
     return sps.csr_matrix((vals, (rows, cols)), shape=(n, n))
 
 
-@dataclass(frozen=True, eq=False)
-class NodeGrid:
-    """Tensor-product grid on given increasing node coordinates per direction (non-periodic),
-    the counterpart of `Grid` for graded grids: same flat C ordering, ``derivative(m)`` from
-    `diff_matrix_nodes`."""
-
-    axes: tuple
-
-    def __post_init__(self):
-        axes = tuple(np.asarray(a, dtype=float) for a in self.axes)
-        if len(axes) not in (1, 2, 3):
-            raise ValueError(f"grid dimension {len(axes)} not in (1, 2, 3)")
-        object.__setattr__(self, "axes", axes)
-
-    @property
-    def ndim(self) -> int:
-        return len(self.axes)
-
-    @property
-    def shape(self) -> tuple[int, ...]:
-        return tuple(a.size for a in self.axes)
-
-    @property
-    def size(self) -> int:
-        return int(np.prod(self.shape))
-
-    @functools.cached_property
-    def coords(self) -> tuple[np.ndarray, ...]:
-        mesh = np.meshgrid(*self.axes, indexing="ij")
-        return tuple(np.ascontiguousarray(m.ravel()) for m in mesh)
-
-    @functools.cache  # noqa: B019 (one grid per solver; the matrices are reused)
-    def derivative(self, index: tuple[int, ...]) -> sps.csr_matrix:
-        """CSR matrix D_m of ∂^m, m a sorted tuple of 0-based directions of length ≤ 2."""
-        index = tuple(sorted(index))
-        if len(index) > 2 or any(not 0 <= i < self.ndim for i in index):
-            raise ValueError(f"multi-index {index} not of order ≤ 2 in {self.ndim} dimensions")
-        out = None
-        for i, a in enumerate(self.axes):
-            order = index.count(i)
-            f = diff_matrix_nodes(a, order) if order else sps.identity(a.size, format="csr")
-            out = f if out is None else sps.kron(out, f, format="csr")
-        return sps.csr_matrix(out)
-
-    def multi_index(self, flat) -> tuple[np.ndarray, ...]:
-        """Per-direction node indices of flat node numbers."""
-        return np.unravel_index(np.asarray(flat), self.shape)
+def graded_grid(axes, periodic=()) -> Grid:
+    """The `Grid` on the given node coordinates per direction (graded, non-periodic), or a
+    uniform periodic direction given as its nodes (spacing: the first difference)."""
+    axes = [np.asarray(a, dtype=float) for a in axes]
+    periodic = tuple(periodic) or (False,) * len(axes)
+    upper = [a[0] + (a[1] - a[0]) * a.size if p else a[-1] for a, p in zip(axes, periodic,
+                                                                             strict=True)]
+    return Grid(tuple(a[0] for a in axes), tuple(upper), tuple(a.size for a in axes), periodic,
+                tuple(None if p else a for a, p in zip(axes, periodic, strict=True)))  # fmt: skip

@@ -14,9 +14,9 @@ from model import __main__ as cli
 from model.contact import (
     ContactSolver,
     ConvergenceError,
+    graded_nodes,
     local_to_full,
     monolithic_solve,
-    shell_theta_nodes,
     trapezoid_weights,
 )
 from model.foundation import Scene, grid_shape
@@ -56,16 +56,19 @@ def test_reduced_solve_equals_monolithic_solve(limiting_full):
     assert rel < 1e-11, f"reduced and monolithic solutions differ by {rel:.3g}"
 
 
-GRADED = dict(shell_grading=4.0, shell_max_spacing=3)  # 8 of the 13 θ-nodes of ω̄ on (9, 48, 6)
-
-
-def test_graded_shell_reduced_solve_equals_monolithic_solve():
-    """With the shell on a graded subset of the foundation's θ-nodes (loads interpolated in θ
+@pytest.mark.parametrize(
+    "shape, grading, n_shell",
+    [((9, 48, 6), (0.0, 4.0), (5, 8)), ((17, 48, 6), (8.0, 4.0), (7, 8))],
+    ids=["theta-graded", "x-and-theta-graded"],
+)
+def test_graded_shell_reduced_solve_equals_monolithic_solve(shape, grading, n_shell):
+    """With the shell on graded subsets of the foundation's nodes of ω̄ (loads interpolated
     between them), the reduced solve is still the monolithic solve of that system."""
-    shape = (9, 48, 6)
-    solver, sol = solve(shape=shape, **GRADED)
-    assert solver.grid.jt.size == 8 and sol.limiting.any() and not sol.limiting.all()
-    U = monolithic_solve(sol.scene, shape, {**SOLVER, **GRADED}, sol.limiting)
+    graded = dict(shell_grading=grading, shell_max_spacing=3)
+    solver, sol = solve(shape=shape, **graded)
+    assert (solver.grid.ix.size, solver.grid.jt.size) == n_shell
+    assert sol.limiting.any() and not sol.limiting.all()
+    U = monolithic_solve(sol.scene, shape, {**SOLVER, **graded}, sol.limiting)
     cols = local_to_full(solver.grid)
     surface = cols[: solver.grid.size][solver.grid.surface]
     n = solver.grid.full.size
@@ -74,9 +77,10 @@ def test_graded_shell_reduced_solve_equals_monolithic_solve():
     assert rel < 1e-11, f"reduced and monolithic solutions differ by {rel:.3g}"
 
 
-def test_shell_theta_nodes_are_graded_from_both_loaded_edges():
-    assert np.array_equal(shell_theta_nodes(12), np.arange(13))
-    nodes = shell_theta_nodes(960, 0.25, 8)
+def test_shell_nodes_are_graded_from_both_edges():
+    assert np.array_equal(graded_nodes(12), np.arange(13))
+    assert 10 in graded_nodes(20, 1.0, 4, middle=True)
+    nodes = graded_nodes(960, 0.25, 8)
     steps = np.diff(nodes)
     assert nodes[0] == 0 and nodes[-1] == 960 and steps.max() <= 8
     assert np.array_equal(steps, steps[::-1]) and steps[0] == steps[1] == 1

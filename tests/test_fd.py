@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from derivations.jet import multi_indices
-from model.fd import Grid, NodeGrid, diff_matrix_1d, diff_matrix_nodes
+from model.fd import Grid, diff_matrix_1d, diff_matrix_nodes, graded_grid
 
 GRIDS = [
     Grid((0.0,), (1.5,), (7,)),
@@ -183,7 +183,7 @@ def test_validation_errors():
         diff_matrix_1d(5, 0.1, 3)
 
 
-# -- graded grids (model.fd.NodeGrid): the shell's θ-grid of Section 3.3 -----------------------
+# -- graded grids (Grid with nodes): the shell's θ-grid of Section 3.3 -----------------------
 GRADED = np.concatenate([[0.0], np.cumsum([1, 1, 2, 3, 4, 4, 3, 2, 1, 1])]) / 22.0
 
 
@@ -215,6 +215,6 @@ def test_node_first_derivative_is_second_order_on_a_graded_grid():
 
 
 def test_node_grid_mixed_derivative_is_the_kronecker_product():
-    g = NodeGrid((GRADED, np.linspace(-1.0, 2.0, 5)))
+    g = graded_grid((GRADED, np.linspace(-1.0, 2.0, 5)))
     X, Y = g.coords
     assert np.abs(g.derivative((0, 1)) @ (X**2 * Y**2) - 4 * X * Y).max() < 1e-9
