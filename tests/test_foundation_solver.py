@@ -116,3 +116,84 @@ def test_symmetric_right_hand_side_is_solved_on_half_the_grid():
     U = spla.spsolve(A, f.ravel())
     rel = np.abs(ms.solve(f.ravel()) - U).max() / np.abs(U).max()
     assert rel < 1e-11, f"folded and monolithic solves differ by {rel:.3g}"
+
+
+def contact_loads(ms: ModeSolver, scene: Scene, symmetric: bool):
+    """Unit loads on r = a over the contact region's x-nodes as `model.contact.responses`
+    builds them: with ``symmetric``, the pairs of ContactSolver._basis (u¹ odd in x); the
+    rows: the top four r-layers over those x-nodes and one more on each side."""
+    n_x, _, n_r = ms.shape
+    ix = contact.ContactGrid(scene, ms.shape).ix
+    center = ix.size // 2
+    if symmetric:
+        sources = [((c, i, 1.0), (c, ix.size - 1 - i, -1.0 if c == 0 else 1.0))
+                   for c in range(3) for i in range(center)]  # fmt: skip
+        sources += [((c, center, 1.0),) for c in (1, 2)]
+    else:
+        sources = [((c, i, 1.0),) for c in range(3) for i in range(0, ix.size, 2)]
+    rhs = np.zeros((3, n_x, n_r, len(sources)))
+    for sigma, parts in enumerate(sources):
+        for c, i, w in parts:
+            rhs[c, ix[i], n_r - 1, sigma] += w
+    xs = np.arange(ix[0] - 1, ix[-1] + 2)
+    c, i, k = np.meshgrid(np.arange(3), xs, np.arange(n_r - 4, n_r), indexing="ij")
+    return rhs.reshape(ms.n2, -1), ((c * n_x + i) * n_r + k).ravel()
+
+
+def reference_responses(ms, rhs, rows):
+    return np.fft.irfft(ms.solve_hat(rhs.astype(complex), rows=rows), n=ms.shape[1], axis=0)
+
+
+TRUNCATED = (9, 256, 16)  # h_θ a/h_r ≈ 0.5: the high modes decay within ~12 of 16 r-layers
+
+
+@pytest.mark.parametrize("nu_bar", [0.0, 0.3])
+@pytest.mark.parametrize("symmetric", [True, False])
+def test_theta_responses_equal_the_untruncated_solve(nu_bar, symmetric):
+    """theta_responses (real blocks, real and imaginary columns, fold, r-truncation of the
+    high modes) equals the irfft of solve_hat (every mode on the whole (x, r) grid) to
+    round-off, at every row (those below the cut included), on a grid where the truncation
+    happens; a symmetric load takes the fold."""
+    scene = Scene(**{**PAPER, "nu_bar": nu_bar})
+    ms = ModeSolver(scene, TRUNCATED)
+    rhs, rows = contact_loads(ms, scene, symmetric)
+    rng = np.random.default_rng(3)
+    P, R, mirror, sign = ms.fold()
+    top = np.zeros((3, TRUNCATED[0], TRUNCATED[2], 2))
+    top[:, :, -1] = rng.standard_normal((3, TRUNCATED[0], 2))  # random loads on r = a
+    top = top.reshape(ms.n2, 2)
+    rhs = np.hstack([rhs, top + sign[:, None] * top[mirror] if symmetric else top])
+    for rows_ in (rows, np.arange(ms.n2)):
+        U = ms.theta_responses(rhs, rows_)
+        assert ms.folded is symmetric
+        assert ms.depths.min() < TRUNCATED[2], "no mode was truncated"
+        ref = reference_responses(ms, rhs, rows_)
+        assert U.shape == ref.shape == (TRUNCATED[1], rows_.size, rhs.shape[1])
+        rel = np.abs(U - ref).max() / np.abs(ref).max()
+        assert rel < 1e-12, f"theta_responses and the full solve differ by {rel:.3g}"
+
+
+@pytest.mark.parametrize("nu_bar", [0.0, 0.3])
+def test_theta_responses_of_loads_everywhere(nu_bar):
+    """Loads on every row (Dirichlet rows included; nothing truncated), symmetric or not."""
+    scene = Scene(**{**PAPER, "nu_bar": nu_bar})
+    ms = ModeSolver(scene, SHAPE)
+    P, R, mirror, sign = ms.fold()
+    f = np.random.default_rng(4).standard_normal((ms.n2, 3))
+    for rhs, symmetric in ((f, False), (f + sign[:, None] * f[mirror], True)):
+        U = ms.theta_responses(rhs)
+        assert ms.folded is symmetric and (ms.depths == SHAPE[2]).all()
+        ref = reference_responses(ms, rhs, np.arange(ms.n2))
+        rel = np.abs(U - ref).max() / np.abs(ref).max()
+        assert rel < 1e-12, f"theta_responses and the full solve differ by {rel:.3g}"
+
+
+def test_real_blocks_give_every_mode_matrix():
+    """D⁻¹A_kD = B₀ + cos φ_k B_c + sin φ_k B_s for every mode of a small grid."""
+    ms = ModeSolver(Scene(**{**PAPER, "nu_bar": 0.3}), SHAPE)
+    B0, Bc, Bs = ms.real_blocks()
+    for k in range(SHAPE[1] // 2 + 1):
+        phi = 2 * np.pi * k / SHAPE[1]
+        A = ms.mode_matrix(k)
+        diff = abs(B0 + np.cos(phi) * Bc + np.sin(phi) * Bs - A).max()
+        assert diff <= 1e-13 * abs(A).max(), f"mode {k}: {diff:.3g}"
