@@ -546,9 +546,7 @@ def responses(scene: Scene, shape: tuple, sources: tuple) -> np.ndarray:
     xs = g.ix
     c, i, k = np.meshgrid(np.arange(3), xs, np.arange(n_r - 4, n_r), indexing="ij")
     rows = ((c * n_x + i) * n_r + k).ravel()
-    U_hat = ms.solve_hat(rhs.astype(complex), rows=rows)
-    U_hat = U_hat.reshape(n_theta // 2 + 1, 3, xs.size, 4, len(sources))
-    return np.fft.irfft(U_hat, n=n_theta, axis=0)
+    return ms.theta_responses(rhs, rows).reshape(n_theta, 3, xs.size, 4, len(sources))
 
 
 @functools.lru_cache(maxsize=64)
