@@ -136,8 +136,8 @@ class ContactGrid:
 
     ndim = 3
 
-    def __init__(self, scene: Scene, shape, grading=(0.0, 0.0), max_spacing=1):
-        full = foundation_grid(scene, shape)
+    def __init__(self, scene: Scene, shape, grading=(0.0, 0.0), max_spacing=1, stretch=(1, 1)):
+        full = foundation_grid(scene, shape, stretch=stretch)
         x, th, r = full.axes
         hx, hth, _ = full.h
         ix_all = np.flatnonzero(np.abs(x) <= scene.ell + 1e-9 * hx)
@@ -257,7 +257,9 @@ class ContactSolver:
         self.cfg = solver_cfg
         self.symmetric = bool(solver_cfg["x_symmetric"])
         grading = tuple(solver_cfg.get("shell_grading", (0.0, 0.0)))
-        self.grid = ContactGrid(scene, self.shape, grading, solver_cfg.get("shell_max_spacing", 1))
+        self.stretch = tuple(float(v) for v in solver_cfg.get("foundation_stretch", (1.0, 1.0)))
+        self.grid = ContactGrid(scene, self.shape, grading, solver_cfg.get("shell_max_spacing", 1),
+                                self.stretch)  # fmt: skip
         g = self.grid
         # the bonded rows (and the multiplier) always derived: the printed bonded rows agree
         # (up to a factor −a on Norm); the limiting rows of either variant
@@ -350,7 +352,8 @@ class ContactSolver:
         sources, self.rows_kept = self._basis()
         self.row_pos = np.full(self.m, -1)
         self.row_pos[self.rows_kept] = np.arange(self.rows_kept.size)
-        resp = responses(replace(self.scene, E_bar=1.0), self.shape, sources) / self.scene.E_bar
+        resp = responses(replace(self.scene, E_bar=1.0), self.shape, sources, self.stretch)
+        resp = resp / self.scene.E_bar
         everywhere = np.ones(self.n, dtype=bool)
         zero = np.zeros(3 * g.size)
         idx_b, R_b0, J_b = self._rows("bonded", zero, everywhere)
@@ -529,15 +532,15 @@ class ContactSolver:
 
 
 @functools.lru_cache(maxsize=16)
-def responses(scene: Scene, shape: tuple, sources: tuple) -> np.ndarray:
+def responses(scene: Scene, shape: tuple, sources: tuple, stretch=(1.0, 1.0)) -> np.ndarray:
     """resp[j, c', i_l, k_l, σ]: the foundation's response at the node (x index ix[i_l],
     θ offset j, layer k_l from r = a − 3h_r), component c', to the load σ = ((c, i, w), ...):
     w on row c of the r = a node (x index ix[i], θ index 0). One θ-DFT solve for all loads.
     A₀ is linear in Ē at fixed ν̄ off its Dirichlet rows, so the response for Ē is this one
     (Ē = 1) over Ē."""
-    ms = ModeSolver(scene, shape)
+    ms = ModeSolver(scene, shape, stretch)
     n_x, n_theta, n_r = shape
-    g = ContactGrid(scene, shape)
+    g = ContactGrid(scene, shape, stretch=stretch)
     rhs = np.zeros((3, n_x, n_r, len(sources)))
     for sigma, parts in enumerate(sources):
         for c, i, w in parts:

@@ -34,7 +34,7 @@ import scipy.fft
 import scipy.sparse as sps
 import scipy.sparse.linalg as spla
 
-from model.fd import Grid
+from model.fd import Grid, geometric_nodes
 from model.operator import DiscreteOperator, System
 from model.validation import ParameterError, require_in_open_interval, require_positive
 
@@ -122,9 +122,15 @@ def module_params(module, scene: Scene) -> dict[str, float]:
     return {p: values[p] for p in module.PARAMS}
 
 
-def foundation_grid(scene: Scene, shape: tuple[int, int, int], theta_span=None) -> Grid:
+def foundation_grid(scene: Scene, shape: tuple[int, int, int], theta_span=None,
+                    stretch=(1.0, 1.0)) -> Grid:  # fmt: skip
     """Grid over [−L, L] × [−π, π) × [a₀, a] (θ periodic). ``theta_span`` (a number of
-    θ-spacings) gives instead a periodic slab of that many nodes with the same spacing."""
+    θ-spacings) gives instead a periodic slab of that many nodes with the same spacing.
+
+    ``stretch`` = (γ_x, γ_r) grades x and r geometrically (`model.fd.geometric_nodes`), with
+    the largest spacing γ times the smallest: in x toward the edges ±ℓ of the contact region
+    from both sides (the same intervals on [−L, −ℓ], [−ℓ, ℓ], [ℓ, L] as uniform), in r toward
+    r = a. (1, 1): uniform. θ stays uniform (the θ-DFT needs it)."""
     n_x, n_theta, n_r = shape
     d_theta = 2 * math.pi / n_theta
     lower = (-scene.L, -math.pi, scene.a0)
@@ -133,7 +139,21 @@ def foundation_grid(scene: Scene, shape: tuple[int, int, int], theta_span=None) 
     if theta_span is not None:
         upper = (scene.L, -math.pi + theta_span * d_theta, scene.a)
         n_t = theta_span
-    return Grid(lower, upper, (n_x, n_t, n_r), periodic=(False, True, False))
+    g_x, g_r = (float(v) for v in stretch)
+    nodes = [None, None, None]
+    if g_x != 1.0:
+        n_in = round((n_x - 1) * scene.ell / scene.L)
+        n_out = (n_x - 1 - n_in) // 2
+        if n_in % 2 or 2 * n_out + n_in != n_x - 1:
+            raise ParameterError(f"{n_x} x-nodes: cannot place ±ell on nodes of a graded grid")
+        nodes[0] = np.concatenate([
+            geometric_nodes(-scene.L, -scene.ell, n_out, g_x, "hi")[:-1],
+            geometric_nodes(-scene.ell, scene.ell, n_in, g_x, "both"),
+            geometric_nodes(scene.ell, scene.L, n_out, g_x, "lo")[1:],
+        ])  # fmt: skip
+    if g_r != 1.0:
+        nodes[2] = geometric_nodes(scene.a0, scene.a, n_r - 1, g_r, "hi")
+    return Grid(lower, upper, (n_x, n_t, n_r), periodic=(False, True, False), nodes=tuple(nodes))
 
 
 def node_sets(grid: Grid) -> dict[str, np.ndarray]:
@@ -254,11 +274,11 @@ class ModeSolver:
 
     SLAB = 5
 
-    def __init__(self, scene: Scene, shape: tuple[int, int, int]):
+    def __init__(self, scene: Scene, shape: tuple[int, int, int], stretch=(1.0, 1.0)):
         self.scene = scene
         self.shape = tuple(shape)
         n_x, n_theta, n_r = shape
-        slab = foundation_grid(scene, shape, theta_span=self.SLAB)
+        slab = foundation_grid(scene, shape, theta_span=self.SLAB, stretch=stretch)
         J = linear_matrix(foundation_system(slab, scene)).tocoo()
         ns = slab.size
         comp_r, node_r = np.divmod(J.row, ns)

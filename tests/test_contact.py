@@ -57,14 +57,16 @@ def test_reduced_solve_equals_monolithic_solve(limiting_full):
 
 
 @pytest.mark.parametrize(
-    "shape, grading, n_shell",
-    [((9, 48, 6), (0.0, 4.0), (5, 8)), ((17, 48, 6), (8.0, 4.0), (7, 8))],
-    ids=["theta-graded", "x-and-theta-graded"],
-)
-def test_graded_shell_reduced_solve_equals_monolithic_solve(shape, grading, n_shell):
+    "shape, grading, stretch, n_shell",
+    [((9, 48, 6), (0.0, 4.0), (1, 1), (5, 8)), ((13, 32, 6), (16.0, 4.0), (1, 1), (5, 7)),
+     ((13, 32, 6), (0.0, 4.0), (3, 4), (7, 7))],
+    ids=["theta-graded", "x-and-theta-graded", "theta-graded-on-stretched-foundation"],
+)  # fmt: skip
+def test_graded_shell_reduced_solve_equals_monolithic_solve(shape, grading, stretch, n_shell):
     """With the shell on graded subsets of the foundation's nodes of ω̄ (loads interpolated
-    between them), the reduced solve is still the monolithic solve of that system."""
-    graded = dict(shell_grading=grading, shell_max_spacing=3)
+    between them), and on a foundation graded in x and r, the reduced solve is still the
+    monolithic solve of that system."""
+    graded = dict(shell_grading=grading, shell_max_spacing=3, foundation_stretch=stretch)
     solver, sol = solve(shape=shape, **graded)
     assert (solver.grid.ix.size, solver.grid.jt.size) == n_shell
     assert sol.limiting.any() and not sol.limiting.all()
