@@ -1,14 +1,16 @@
-"""Grid-refinement study of Section 3.3 (one scene of each of Figures 8-10 on the grids of
-``foundation.grid_study``): every measure of the figure tables, its relative change to the next
-finer grid, the observed order of convergence of every three consecutive grids (on the row of
-the finest), the Richardson limit from the three finest grids and each grid's relative error
-against it (NaN where the three grids do not converge monotonically), and the time per solve.
+"""Grid-refinement study of Section 3.3: one scene of each of Figures 8-10 on the grid
+sequences of ``foundation.grid_study[figure]`` (each refining θ or x through the figure grid,
+with that figure's numerics). Every measure of the figure tables, its relative change to the
+next finer grid of its sequence, the observed order of every three consecutive grids (on the
+row of the finest), the Richardson limit from the three finest grids and each grid's relative
+error against it (NaN where the three grids do not converge monotonically), and the time per
+solve.
 
     python benchmarks/foundation_grid_study.py [--config config/config.yaml | --config-json J]
         [--grids 10x60,10x120,...] --out results/foundation_grid_study.csv
 
-``--grids`` replaces ``foundation.grid_study`` (n_x_contact x n_theta_contact, comma-separated;
-e.g. the θ-only refinement of paper/errata.md, Section 3.3).
+``--grids`` replaces every figure's ``foundation.grid_study`` by one sequence "custom"
+(n_x_contact x n_theta_contact, comma-separated; its order is taken in h_θ).
 """
 
 import argparse
@@ -27,13 +29,13 @@ ORDER_OF = ("displacement_l2", "shear_l2", "stress_l2", "displacement_l2_band", 
 
 
 def add_orders(table) -> None:
-    """Observed order, Richardson limit and error estimate of every measure, per figure, in
-    the θ-spacing (refined in every study; in the uniform ones h_x ∝ h_θ)."""
+    """Observed order, Richardson limit and error estimate of every measure, per figure and
+    grid sequence, in the refined spacing ``h``."""
     for col in ORDER_OF:
         for suffix in ("order", "extrapolated", "error_estimate"):
             table[f"{col}_{suffix}"] = np.nan
-        for _, group in table.groupby("figure"):
-            h_all, v_all = group["h_theta"].to_numpy(), group[col].to_numpy()
+        for _, group in table.groupby(["figure", "sequence"]):
+            h_all, v_all = group["h"].to_numpy(), group[col].to_numpy()
             for k in range(2, len(group)):  # the order of every three consecutive grids
                 table.loc[group.index[k], f"{col}_order"] = observed_order(
                     h_all[k - 2 : k + 1], v_all[k - 2 : k + 1]
@@ -64,7 +66,8 @@ def main(argv=None) -> int:
             cfg = yaml.safe_load(f)
     if args.grids:
         grids = [[int(n) for n in g.split("x")] for g in args.grids.split(",")]
-        cfg = {**cfg, "foundation": {**cfg["foundation"], "grid_study": grids}}
+        study = {figure: {"custom": grids} for figure in cfg["foundation"]["grid_study"]}
+        cfg = {**cfg, "foundation": {**cfg["foundation"], "grid_study": study}}
     start = time.perf_counter()
     table = grid_study(cfg)
     add_orders(table)

@@ -90,8 +90,14 @@ foundation:
   figure10:
     a0: [0.25, 0.30, 0.35, 0.40, 0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75]
   numerics:
-    n_x_contact: 20       # grid intervals across [-ell, ell] (h_x = 0.025; h_r as close to h_x)
-    n_theta_contact: 60   # grid intervals across [-pi/2, 0] (a h_theta = 0.026); N_theta = 4x
+    n_x_contact: 20       # grid intervals across [-ell, ell] (L/ell times as many across [-L, L])
+    n_theta_contact: 480  # grid intervals across [-pi/2, 0] (a h_theta = 0.0033); N_theta = 4x
+    foundation_stretch: [8.0, 8.0]  # geometric grading, largest/smallest spacing, in x toward
+                          # +-ell and in r toward a (theta uniform: the DFT); N_r - 1 = the
+                          # intervals of a uniform grid with h_r ~ (2 ell / n_x_contact)
+    shell_grading: [0.0, 76.0]  # the shell's nodes: 1 + G d foundation spacings apart at d
+                          # (length, radians) from the nearer edge of omega, at most
+    shell_max_spacing: 8  # this many (G = 0: every foundation node); see paper/errata.md
     x_symmetric: true     # solve for x -> -x symmetric loads only (tested against the full solve)
     limiting_variant: derived   # derived | printed: limiting-equilibrium rows (paper/errata.md)
     newton_rtol: 1.0e-10  # Newton step |dy|/|y| (the paper's |1 - |u_m+1|/|u_m|| < 1e-10)
@@ -101,7 +107,15 @@ foundation:
     cycle_multiplier_rtol: 1.0e-4  # a two-cycle of nodes at the limit is frozen limiting and
                                    # accepted if their lambda >= -this max|lambda|
     band_fraction: 0.1    # converging measure: omega less a band of 1/10 of each side's extent
-  grid_study: [[10, 30], [20, 60], [30, 90], [40, 120]]  # (n_x_contact, n_theta_contact), one
-                          # scene per figure; 40 x 120: ~7 GB, minutes (paper/errata.md)
+  grid_study:             # one scene per figure; sequences through the figure grid (20, 480)
+    figure8:              # (n_x_contact, n_theta_contact); paper/errata.md, Section 3.3
+      theta: [[20, 240], [20, 480], [20, 960], [20, 1920]]
+      x: [[10, 480], [20, 480], [40, 480]]
+    figure9:
+      theta: [[20, 240], [20, 480], [20, 960], [20, 1920]]
+      x: [[10, 480], [20, 480], [40, 480]]
+    figure10:
+      theta: [[20, 240], [20, 480], [20, 960]]
+      x: [[10, 480], [20, 480], [40, 480]]
   fields_dir: null        # directory for per-scene fields (.npz), "{figure}" replaced by the
                           # figure name; null: none (set by the rules)

@@ -280,3 +280,24 @@ def graded_grid(axes, periodic=()) -> Grid:
                                                                              strict=True)]
     return Grid(tuple(a[0] for a in axes), tuple(upper), tuple(a.size for a in axes), periodic,
                 tuple(None if p else a for a, p in zip(axes, periodic, strict=True)))  # fmt: skip
+
+
+def geometric_nodes(lo: float, hi: float, n: int, ratio: float, toward: str) -> np.ndarray:
+    """n intervals on [lo, hi] whose lengths grow geometrically away from ``toward`` ("lo",
+    "hi" or "both" ends) until the largest is ``ratio`` times the smallest (ratio 1: uniform).
+    Refining with the same ratio keeps neighbouring spacings within a factor ratio^(1/n)."""
+    if ratio < 1 or n < 1:
+        raise ValueError(f"geometric grading needs ratio ≥ 1 and n ≥ 1 (got {ratio}, {n})")
+    if toward == "both":
+        if n % 2:
+            raise ValueError(f"{n} intervals: grading toward both ends needs an even number")
+        half = geometric_nodes(lo, (lo + hi) / 2, n // 2, ratio, "lo")
+        return np.concatenate([half, (lo + hi) - half[-2::-1]])
+    q = ratio ** (1 / max(n - 1, 1))
+    steps = q ** np.arange(n)
+    x = np.concatenate([[0.0], np.cumsum(steps)]) / steps.sum()
+    if toward == "hi":
+        x = 1 - x[::-1]
+    elif toward != "lo":
+        raise ValueError(f"toward = {toward!r}: expected 'lo', 'hi' or 'both'")
+    return lo + (hi - lo) * x

@@ -39,9 +39,13 @@ def base_scene(cfg: dict) -> Scene:
     return Scene(**{k: float(s[k]) for k in SCENE_KEYS})
 
 
-def numerics(cfg: dict) -> tuple[dict, tuple[int, int]]:
-    """(solver settings, (n_x_contact, n_theta_contact))."""
+def numerics(cfg: dict, figure: str | None = None) -> tuple[dict, tuple[int, int]]:
+    """(solver settings, (n_x_contact, n_theta_contact)): ``foundation.numerics``, updated by
+    the figure's own ``numerics`` entry if it has one (a figure whose scenes need a finer
+    grid)."""
     n = dict(cfg["foundation"]["numerics"])
+    if figure is not None:
+        n.update(cfg["foundation"][figure].get("numerics", {}))
     grid = (int(n.pop("n_x_contact")), int(n.pop("n_theta_contact")))
     return n, grid
 
@@ -126,7 +130,7 @@ DIAGNOSTICS = ["limiting_fraction", "newton_iterations", "active_set_updates", "
 def figure_table(cfg: dict, figure: str) -> pd.DataFrame:
     """One row per scene of ``figure``: the scanned value, the figure's measures, and how they
     were obtained (limiting fraction, iterations, residual, grid)."""
-    solver, grid = numerics(cfg)
+    solver, grid = numerics(cfg, figure)
     todo = scenes(cfg, figure)  # all parameters validated before the first solve
     solved = [(v, solve_scene(sc, grid_shape(sc, *grid), solver)) for v, sc in todo]
     first, cols = COLUMNS[figure]
@@ -154,25 +158,30 @@ def figure10(cfg: dict) -> pd.DataFrame:
 
 
 def grid_study(cfg: dict) -> pd.DataFrame:
-    """One scene of each figure on every grid of ``foundation.grid_study``; relative change of
-    each measure to the next finer grid, and the wall time of each solve (``solve_s``; from
-    cold caches unless the scene and grid were solved before in this process)."""
-    solver, _ = numerics(cfg)
+    """One scene of each figure on the grid sequences ``foundation.grid_study[figure]``
+    (name -> [[n_x_contact, n_theta_contact], ...], each refining one direction through the
+    figure grid), with that figure's numerics; per sequence the relative change of each
+    measure to the next finer grid, ``h`` the refined spacing (θ for "theta", x for "x"), and
+    the wall time of each solve (``solve_s``; from cold caches unless the scene and grid were
+    solved before in this process)."""
     rows = []
-    for figure in ("figure8", "figure9", "figure10"):
+    for figure, sequences in cfg["foundation"]["grid_study"].items():
+        solver, _ = numerics(cfg, figure)
         scan = scenes(cfg, figure)  # Fig. 8: stiffest Ē; Fig. 9: thinnest; Fig. 10: middle a₀
         value, scene = scan[{"figure8": -1, "figure9": 0, "figure10": len(scan) // 2}[figure]]
-        for n_x, n_theta in cfg["foundation"]["grid_study"]:
-            start = time.perf_counter()
-            sol = solve_scene(scene, grid_shape(scene, n_x, n_theta), solver)
-            rows.append({"figure": figure, "value": value, "n_x_contact": n_x,
-                         "n_theta_contact": n_theta, "h_x": 2 * scene.ell / n_x,
-                         "h_theta": math.pi / 2 / n_theta,
-                         "solve_s": time.perf_counter() - start, **measures(sol)})  # fmt: skip
+        for name, grids in sequences.items():
+            for n_x, n_theta in grids:
+                start = time.perf_counter()
+                sol = solve_scene(scene, grid_shape(scene, n_x, n_theta), solver)
+                h_x, h_theta = 2 * scene.ell / n_x, math.pi / 2 / n_theta
+                rows.append({"figure": figure, "value": value, "sequence": name,
+                             "n_x_contact": n_x, "n_theta_contact": n_theta, "h_x": h_x,
+                             "h_theta": h_theta, "h": h_x if name == "x" else h_theta,
+                             "solve_s": time.perf_counter() - start, **measures(sol)})  # fmt: skip
     table = pd.DataFrame(rows)
     for col in ("displacement_l2", "shear_l2", "stress_l2", "displacement_l2_band",
                 "shear_l2_band", "stress_l2_band", "shear_resultant"):  # fmt: skip
-        nxt = table.groupby("figure")[col].shift(-1)
+        nxt = table.groupby(["figure", "sequence"])[col].shift(-1)
         table[f"{col}_change"] = (nxt - table[col]).abs() / nxt.abs()
     return table
 
