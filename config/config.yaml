@@ -104,8 +104,9 @@ foundation:
     newton_max_iterations: 40   # semismooth Newton steps (bonded solve included) before raising
     friction_rtol: 1.0e-10      # g > tol max|u| joins, lambda < -tol max|lambda| leaves the
                                 # limiting set
-    cycle_multiplier_rtol: 1.0e-4  # a two-cycle of nodes at the limit is frozen limiting and
-                                   # accepted if their lambda >= -this max|lambda|
+    cycle_multiplier_rtol: 1.0e-2  # a two-cycle of nodes at the limit is frozen limiting and
+                                   # accepted if their lambda >= -this max|lambda| (measured on
+                                   # the figure grid: up to 4.9e-3; paper/errata.md)
     band_fraction: 0.1    # converging measure: omega less a band of 1/10 of each side's extent
   grid_study:             # one scene per figure; sequences through the figure grid (20, 480)
     figure8:              # (n_x_contact, n_theta_contact); paper/errata.md, Section 3.3

@@ -559,7 +559,8 @@ def _solve_cached(scene: Scene, shape: tuple, solver_items: tuple) -> Solution:
 
 def solve_scene(scene: Scene, shape: tuple, solver_cfg: dict) -> Solution:
     """Solve one scene (cached per process: the figures share scenes)."""
-    return _solve_cached(scene, tuple(shape), tuple(sorted(solver_cfg.items())))
+    items = ((k, tuple(v) if isinstance(v, list) else v) for k, v in solver_cfg.items())
+    return _solve_cached(scene, tuple(shape), tuple(sorted(items)))
 
 
 def local_to_full(grid: ContactGrid) -> np.ndarray:
