@@ -31,13 +31,19 @@
 #
 # **How this reproduction solves it** (`model/foundation.py`, `model/contact.py`):
 #
-# * second-order finite differences on a uniform $(x,\theta,r)$ grid; the shell's tangential
-#   derivatives are taken on $\bar\omega$ itself (one-sided at $\partial\omega$);
+# * second-order finite differences on an $(x,\theta,r)$ grid that is uniform in $\theta$ and
+#   graded geometrically (8 : 1) in $x$ toward the edges $x = \pm\ell$ and in $r$ toward
+#   $r = a$, where the shell's edges make the surface tractions singular; the shell lives on a
+#   graded subset of the foundation's $\theta$-nodes of $\bar\omega$ (every node at the loaded
+#   edges, sparser toward the middle), its load interpolated linearly between them; its
+#   tangential derivatives are taken on its own grid of $\bar\omega$ (one-sided at
+#   $\partial\omega$);
 # * the foundation's coefficients do not depend on $\theta$ and its $\theta$-differences are
 #   circulant, so a DFT in $\theta$ splits it into independent $(x,r)$ problems, one real sparse
 #   LU per mode; the foundation's response on $\omega$ (a Neumann-to-Dirichlet map) is computed
-#   once per scene from $3n_{x,\omega}$ loads and reused by every iteration — the reduced
-#   problem gives the monolithic sparse solution to round-off (`tests/test_contact.py`);
+#   once per scene from $3n_{x,\omega}$ loads (high modes solved only in the top layers they
+#   reach, checked a posteriori) and reused by every iteration — the reduced problem gives the
+#   monolithic sparse solution to round-off, graded grids included (`tests/test_contact.py`);
 # * the friction free boundary by a semismooth Newton (primal–dual active-set) iteration: a
 #   node is limiting while its multiplier $\lambda = h\,\mathrm{Norm}/(2\nu_F) \ge 0$, bonded
 #   while $g \le 0$; it stops when the map is unchanged after a converged Newton step (the

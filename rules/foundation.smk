@@ -108,7 +108,7 @@ rule foundation_grid_study:
         "../envs/paper.yaml"
     threads: 2
     resources:
-        mem_mb=9000,  # 7.2 GB measured (max RSS) with the 40 x 120 grid
+        mem_mb=12000,  # 7.7 GB measured (max RSS) with the 20 x 1920 grid
     shell:
         "OPENBLAS_NUM_THREADS={threads} python benchmarks/foundation_grid_study.py "
         "--config-json '{params.cfg}' --out {output} 2> {log}"

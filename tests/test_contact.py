@@ -210,7 +210,8 @@ def test_fields_are_saved_for_the_notebook(tmp_path):
     ]  # fmt: skip
     for value in (10, 20):
         fields = np.load(tmp_path / f"figure8_E_foundation_{value}.npz")
-        n = 5 * 13  # ω̄ nodes on the 4 × 12 grid
+        n = len(np.unique(fields["x"])) * len(np.unique(fields["theta"]))  # the shell's ω̄
+        assert n == fields["x"].size > 4 * 4
         assert fields["u"].shape == (3, n) and fields["traction"].shape == (3, n)
         assert fields["limiting"].dtype == bool and fields["limiting"].any()
 
