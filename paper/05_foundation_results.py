@@ -203,38 +203,34 @@ for label, sc in (("paper scene, nu_F = 1", scene), ("nu_F = 1e4, tau_max = tau0
 # ## Grid refinement
 #
 # `benchmarks/foundation_grid_study.py` writes `results/foundation_grid_study.csv`: one scene
-# of each figure (Fig. 8: Ē = 100; Fig. 9: a₀ = ¼; Fig. 10: a₀ = ½) on four uniform grids
-# (10 × 30, 20 × 60, 30 × 90, 40 × 120 intervals over $\bar\omega$), the relative change to
-# the next finer grid, the observed order of every three consecutive grids, the Richardson
-# limit from the three finest and each grid's error against it, and the time per solve.
-# Shown here when present. Measured (paper/errata.md, "Section 3.3: foundation numerics"):
+# of each figure (Fig. 8: Ē = 100; Fig. 9: a₀ = ¼; Fig. 10: a₀ = ½) on two sequences through
+# the figure grid 20 × 480 (intervals over $\bar\omega$): θ refined (240 … 1920) and x, with
+# r, refined (10, 20, 40); the relative change to the next finer grid of the sequence, the
+# observed order of every three consecutive grids, the Richardson limit from the three
+# finest and each grid's error against it, and the time per solve. Shown here when present.
+# Measured (paper/errata.md, "Section 3.3: foundation numerics"):
 #
-# - **The 1 % criterion is not met, and no affordable grid meets it.** ‖u‖ changes by 9.8 %
-#   from the figure grid (20 × 60) to 30 × 90 at Ē = 10 (28 % at Ē = 100), and by 5.4 %
-#   (16 %) from 30 × 90 to 40 × 120; observed order 0.85–1.15 and falling, so the uniform
-#   Richardson limit is not trustworthy. The resultant shear force changes by 0.97 % (Ē = 10)
-#   but 6.2 % (Ē = 100) from 30 × 90 to 40 × 120; the $L^2$ norm of the shear grows under
-#   refinement at Ē = 10 (the edge singularity).
-# - **The error is in θ.** At fixed θ-spacing, refining x and r (20 × 60 → 40 × 60) moves ‖u‖
-#   by 0.15 % (Ē = 10); refining θ alone (20 × 60 → 20 × 120) by 11.8 %. With θ refined alone
-#   (10 × 60 … 10 × 480, `--grids 10x60,10x120,10x240,10x480`) the order in θ is 1.2–1.5 and
-#   ‖u‖ still changes by 1.8 % (Ē = 10) and 5.8 % (Ē = 100) from 10 × 240 to 10 × 480; the
-#   θ-extrapolation puts the figure grid's ‖u‖ about 17 % (Ē = 10) and 70 % (Ē = 100) above
-#   its limit. The trends (i)–(iv) are larger and keep their direction on every grid. A
-#   stretching in x and r (which keeps the θ-DFT) would not help ‖u‖; a θ-stretching would
-#   break the DFT.
-# - **Cost.** One solve: 0.4 s (10 × 30), 2–4 s (20 × 60), 12–25 s (30 × 90), 47–91 s and
-#   7 GB (40 × 120), growing like $n^{4.5}$ (dense reduced system on ω); 21 scenes on 30 × 90
-#   take about 7 minutes (4.5 on 2 cores), beyond the 2-minute budget, and meeting 1 % for ‖u‖
-#   would need ≥ 480 θ-intervals with n_x ≥ 20 (a 16 GB dense response matrix; 65 GB for the
-#   next finer grid). The figure grid stays 20 × 60.
+# - **The 1 % criterion is not met for ‖u‖.** From the figure grid, one θ-refinement moves
+#   ‖u‖ by 2.4 % (Ē = 10, a₀ = ¼), 1.8 % (a₀ = ½) and 11 % (Ē = 100); one x/r-refinement by
+#   0.54 %, 0.076 % and 2.5 %. The grading of the foundation in x and r toward the edges of
+#   ω took out the x/r error; the rest is in θ, where the convergence is first order
+#   (observed 1.0–1.3), the order of the $r^{1/2}$ edge singularity on a uniform grid, and θ
+#   must stay uniform for the θ-DFT. Richardson in θ puts the figure grid's ‖u‖ 4.7 %
+#   (Ē = 10) and 20 % (Ē = 100) above its limit. 1 % would need about 1920 θ-intervals at
+#   Ē = 10 (177 s and 7.7 GB per scene) and 7680 at Ē = 100, far beyond the 2-minute budget
+#   for the 21 scenes.
+# - **Shear.** The resultant shear force changes by 0.3–1.5 % per refinement; the $L^2$ norm of
+#   the shear grows under θ-refinement at Ē = 10 (the $h^{-1/2}$ edge singularity); over ω
+#   less the edge band it converges like ‖u‖.
+# - **Before the grading** (uniform 20 × 60, the same budget) ‖u‖ changed by 9.8 % (Ē = 10)
+#   and 28 % (Ē = 100) to the next grid.
 
 # %%
 study = RESULTS / "foundation_grid_study.csv"
 if study.is_file():
     g = pd.read_csv(study)
     for measure in ("displacement_l2", "shear_l2", "shear_l2_band", "shear_resultant"):
-        show = ["figure", "value", "n_x_contact", "n_theta_contact", "solve_s", measure,
+        show = ["figure", "value", "sequence", "n_x_contact", "n_theta_contact", "solve_s", measure,
                 f"{measure}_change", f"{measure}_order", f"{measure}_extrapolated",
                 f"{measure}_error_estimate"]  # fmt: skip
         print(g[[c for c in show if c in g.columns]].to_string(index=False), "\n")
