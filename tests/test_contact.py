@@ -42,18 +42,23 @@ def limiting_full():
     return solve()
 
 
-def test_reduced_solve_equals_monolithic_solve(limiting_full):
-    """The reduced problem on ω (θ-DFT responses, Schur complement) gives the solution of
-    Newton on the assembled 3-D system with the same limiting map, to round-off."""
-    solver, sol = limiting_full
-    assert sol.limiting.any() and not sol.limiting.all()
-    U = monolithic_solve(sol.scene, SHAPE, SOLVER, sol.limiting)
+def assert_equals_monolithic_solve(solver, sol, shape, settings):
+    """u on ω̄ of the reduced solve equals Newton on the 3-D system with its limiting map."""
+    U = monolithic_solve(sol.scene, shape, settings, sol.limiting)
     cols = local_to_full(solver.grid)
     surface = cols[: solver.grid.size][solver.grid.surface]
     n = solver.grid.full.size
     u = np.stack([U[k * n + surface] for k in range(3)])
     rel = np.abs(u - sol.u).max() / np.abs(u).max()
     assert rel < 1e-11, f"reduced and monolithic solutions differ by {rel:.3g}"
+
+
+def test_reduced_solve_equals_monolithic_solve(limiting_full):
+    """The reduced problem on ω (θ-DFT responses, Schur complement) gives the solution of
+    Newton on the assembled 3-D system with the same limiting map, to round-off."""
+    solver, sol = limiting_full
+    assert sol.limiting.any() and not sol.limiting.all()
+    assert_equals_monolithic_solve(solver, sol, SHAPE, SOLVER)
 
 
 @pytest.mark.parametrize(
@@ -70,13 +75,7 @@ def test_graded_shell_reduced_solve_equals_monolithic_solve(shape, grading, stre
     solver, sol = solve(shape=shape, **graded)
     assert (solver.grid.ix.size, solver.grid.jt.size) == n_shell
     assert sol.limiting.any() and not sol.limiting.all()
-    U = monolithic_solve(sol.scene, shape, {**SOLVER, **graded}, sol.limiting)
-    cols = local_to_full(solver.grid)
-    surface = cols[: solver.grid.size][solver.grid.surface]
-    n = solver.grid.full.size
-    u = np.stack([U[k * n + surface] for k in range(3)])
-    rel = np.abs(u - sol.u).max() / np.abs(u).max()
-    assert rel < 1e-11, f"reduced and monolithic solutions differ by {rel:.3g}"
+    assert_equals_monolithic_solve(solver, sol, shape, {**SOLVER, **graded})
 
 
 def test_shell_nodes_are_graded_from_both_edges():
