@@ -33,7 +33,9 @@ rule foundation_data:
     input:
         code=FOUNDATION_CODE,
     params:
-        cfg=subsection_json("foundation", (*FOUNDATION_READS, "figure8"), FOUNDATION_VALUES),
+        cfg=lambda wildcards: subsection_json(  # a function: "{figure}" is not a wildcard
+            "foundation", (*FOUNDATION_READS, "figure8"), FOUNDATION_VALUES
+        ),
     output:
         csv="results/figure8.csv",
         fields=directory("results/fields/figure8"),
@@ -55,7 +57,7 @@ rule foundation_data_a0:
     input:
         code=FOUNDATION_CODE,
     params:
-        cfg=subsection_json(
+        cfg=lambda wildcards: subsection_json(
             "foundation", (*FOUNDATION_READS, "figure9", "figure10"), FOUNDATION_VALUES
         ),
     output:

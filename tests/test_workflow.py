@@ -58,6 +58,16 @@ def test_lint():
     snakemake(ROOT, "--lint")
 
 
+def test_whole_dag_builds():
+    """A dry run of the default target plans every rule (the DAG, params included, resolves:
+    the foundation rules' "{figure}" directory once broke it, and --lint does not see that)."""
+    out = snakemake(ROOT, "-n", "--forceall")
+    table = out.split("Job stats:")[1]
+    planned = {m.group(1) for m in re.finditer(r"^(\w+)\s+\d+$", table, re.M)} - {"total"}
+    assert {"foundation_data", "foundation_data_a0", "foundation_grid_study",
+            "membrane_data", "table1", "notebook"} <= planned, planned  # fmt: skip
+
+
 def test_second_run_has_nothing_to_do(workdir):
     assert planned_jobs(workdir) == set()
 
