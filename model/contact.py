@@ -1,10 +1,13 @@
 """The shell-membrane on the elastic foundation with the displacement-based static friction
 condition of Hypothesis 1 (Section 3), solved on the contact region ω only.
 
-Discrete problem. The foundation unknowns U live on the grid of `model.foundation`. All rows
-except those of r = a on ω̄ = [−ℓ, ℓ] × [−π/2, 0] are the foundation's (Navier–Lamé, u = 0 on
-∂Ω₀, zero traction on ∂Ω_f); on ω̄ the three rows per node are the shell's (generated from
-``derivations.shell.shell_equations``):
+Discrete problem. The foundation unknowns U live on the grid of `model.foundation` (θ
+uniform; x and r optionally graded toward the edges of ω). All rows except those of r = a on
+ω̄ = [−ℓ, ℓ] × [−π/2, 0] are the foundation's (Navier–Lamé, u = 0 on ∂Ω₀, zero traction on
+∂Ω_f). The shell's nodes are the foundation's nodes of ω̄ or a graded subset of them
+(`ContactGrid`); at the other nodes of ω̄ the foundation's traction is the linear interpolant
+of the load y at the shell's nodes, and at the shell's nodes the three rows are the shell's
+(generated from ``derivations.shell.shell_equations``):
 
 - interior of ω, bonded: Tan¹, Tan², Norm (∇_α τ^αβ − t^β/h = 0, b_αβ τ^αβ − T³₃/h = 0);
 - interior of ω, limiting equilibrium: ν_F Tan^β(ū) − ½(u^β/s) Norm(ū) = 0 and the
@@ -20,11 +23,12 @@ across it (`ContactGrid`).
 
 Reduction to ω. Let A₀ be the foundation operator with traction rows on all of r = a
 (`model.foundation`); the coupled matrix differs from A₀ only in the 3n_ω rows of ω̄. Write
-the load on those rows as y (the traction the shell exerts): U = A₀⁻¹E y solves every
+the load on those rows as y (the traction the shell exerts; E also interpolates it onto the
+foundation's nodes between the shell's): U = A₀⁻¹E y solves every
 foundation row exactly, and the shell rows R_S(Z y) = 0, Z = (A₀⁻¹E) restricted to the nodes
 the shell rows read, are 3n_ω equations for y (a Neumann-to-Dirichlet map of the foundation).
-Z is built once per scene from 3 n_x,ω solves by the θ-DFT (θ-translation gives the other
-columns), and reused by every Newton and active-set iteration; the result is the monolithic
+Z is built once per scene from one θ-DFT solve with 3 n_x,ω loads (θ-translation gives the
+other columns), and reused by every Newton and active-set iteration; the result is the monolithic
 solve of the same discrete system (tested).
 
 Friction: a semismooth Newton (primal–dual active-set) iteration. At a node of the limiting
