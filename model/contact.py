@@ -104,10 +104,7 @@ def graded_nodes(n: int, growth: float = 0.0, max_spacing: int = 1, middle=False
 def hat_loads(fine: np.ndarray, nodes: np.ndarray) -> np.ndarray:
     """P[m, q]: the piecewise-linear interpolant on ``nodes`` (a subset of the increasing
     ``fine``) of the values at ``nodes``, at the points ``fine`` (rows sum to 1)."""
-    P = np.zeros((fine.size, nodes.size))
-    for q in range(nodes.size):
-        P[:, q] = np.interp(fine, nodes, np.eye(nodes.size)[q])
-    return P
+    return np.stack([np.interp(fine, nodes, e) for e in np.eye(nodes.size)], axis=1)
 
 
 def trapezoid_weights(axis: np.ndarray, lo: float, hi: float) -> np.ndarray:
@@ -321,6 +318,7 @@ class ContactSolver:
         g = self.grid
         nxo = g.ix.size
         i_node = np.arange(self.n) // g.jt.size
+
         def hat(c, i, sign=1.0):  # the load of shell x-node i on the foundation's x-nodes
             return tuple((c, int(p), sign * float(g.Px[p, i])) for p in np.flatnonzero(g.Px[:, i]))
 

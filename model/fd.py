@@ -1,4 +1,6 @@
-"""Second-order finite differences on uniform tensor-product grids in 1, 2 or 3 dimensions.
+"""Second-order finite differences on tensor-product grids in 1, 2 or 3 dimensions, uniform
+or graded (explicit nodes per direction: `diff_matrix_nodes`, `graded_grid`,
+`geometric_nodes`).
 
 Nodes include both endpoints of a non-periodic direction; a periodic direction of length L has
 n nodes at spacing L/n (the endpoint x = upper is the node x = lower and is not duplicated).
@@ -271,15 +273,11 @@ def diff_matrix_nodes(x: np.ndarray, order: int) -> sps.csr_matrix:
     return sps.csr_matrix((vals, (rows, cols)), shape=(n, n))
 
 
-def graded_grid(axes, periodic=()) -> Grid:
-    """The `Grid` on the given node coordinates per direction (graded, non-periodic), or a
-    uniform periodic direction given as its nodes (spacing: the first difference)."""
+def graded_grid(axes) -> Grid:
+    """The (non-periodic) `Grid` on the given increasing node coordinates per direction."""
     axes = [np.asarray(a, dtype=float) for a in axes]
-    periodic = tuple(periodic) or (False,) * len(axes)
-    upper = [a[0] + (a[1] - a[0]) * a.size if p else a[-1] for a, p in zip(axes, periodic,
-                                                                             strict=True)]
-    return Grid(tuple(a[0] for a in axes), tuple(upper), tuple(a.size for a in axes), periodic,
-                tuple(None if p else a for a, p in zip(axes, periodic, strict=True)))  # fmt: skip
+    return Grid(tuple(a[0] for a in axes), tuple(a[-1] for a in axes),
+                tuple(a.size for a in axes), nodes=tuple(axes))  # fmt: skip
 
 
 def geometric_nodes(lo: float, hi: float, n: int, ratio: float, toward: str) -> np.ndarray:

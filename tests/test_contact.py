@@ -3,6 +3,7 @@
 the friction condition and the bonded/limiting map, global equilibrium, failure modes."""
 
 import copy
+import dataclasses
 import json
 
 import numpy as np
@@ -20,11 +21,11 @@ from model.contact import (
     trapezoid_weights,
 )
 from model.foundation import Scene, grid_shape
-from model.foundation_results import resultants
+from model.foundation_results import base_scene, resultants
 from model.products import compute
 
-PAPER = dict(E_bar=10.0, nu_bar=0.0, a0=0.25, a=1.0, L=0.5, ell=0.25, h=1e-3, E=1e3, nu=0.25,
-             nu_F=1.0, tau0=1.0, tau_max=2.0)  # fmt: skip
+with open("config/config.yaml") as _f:  # the paper's Section 3.3 scene
+    PAPER = dataclasses.asdict(base_scene(yaml.safe_load(_f)))
 SOLVER = dict(newton_rtol=1e-10, newton_max_iterations=40, friction_rtol=1e-10,
               band_fraction=0.25, x_symmetric=False, limiting_variant="derived",
               cycle_multiplier_rtol=1e-4)  # fmt: skip

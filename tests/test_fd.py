@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from derivations.jet import multi_indices
-from model.fd import Grid, diff_matrix_1d, diff_matrix_nodes, graded_grid
+from model.fd import Grid, diff_matrix_1d, diff_matrix_nodes, geometric_nodes, graded_grid
 
 GRIDS = [
     Grid((0.0,), (1.5,), (7,)),
@@ -218,3 +218,14 @@ def test_node_grid_mixed_derivative_is_the_kronecker_product():
     g = graded_grid((GRADED, np.linspace(-1.0, 2.0, 5)))
     X, Y = g.coords
     assert np.abs(g.derivative((0, 1)) @ (X**2 * Y**2) - 4 * X * Y).max() < 1e-9
+
+
+@pytest.mark.parametrize("toward", ["lo", "hi", "both"])
+def test_geometric_nodes_grade_by_the_ratio_toward_the_named_ends(toward):
+    x = geometric_nodes(-1.0, 2.0, 8, 4.0, toward)
+    h = np.diff(x)
+    assert x.size == 9 and x[0] == -1.0 and abs(x[-1] - 2.0) < 1e-15 and np.all(h > 0)
+    assert abs(h.max() / h.min() - 4.0) < 1e-12
+    small = {"lo": [0], "hi": [-1], "both": [0, -1]}[toward]
+    assert np.allclose(h[small], h.min())
+    assert np.array_equal(geometric_nodes(0.0, 1.0, 4, 1.0, "lo"), np.linspace(0, 1, 5))

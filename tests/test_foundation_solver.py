@@ -6,6 +6,7 @@ manufactured solution by tests/test_manufactured.py (case "foundation", observed
 """
 
 import copy
+import dataclasses
 
 import numpy as np
 import pytest
@@ -21,11 +22,12 @@ from model.foundation import (
     grid_shape,
     linear_matrix,
 )
+from model.foundation_results import base_scene
 from model.products import compute
 from model.validation import ParameterError
 
-PAPER = dict(E_bar=10.0, nu_bar=0.0, a0=0.25, a=1.0, L=0.5, ell=0.25, h=1e-3, E=1e3, nu=0.25,
-             nu_F=1.0, tau0=1.0, tau_max=2.0)  # fmt: skip
+with open("config/config.yaml") as _f:  # the paper's Section 3.3 scene
+    PAPER = dataclasses.asdict(base_scene(yaml.safe_load(_f)))
 SHAPE = (9, 16, 6)
 
 
