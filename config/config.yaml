@@ -112,11 +112,14 @@ foundation:
     figure8:              # (n_x_contact, n_theta_contact); paper/errata.md, Section 3.3
       theta: [[20, 240], [20, 480], [20, 960], [20, 1920]]
       x: [[10, 480], [20, 480], [40, 480]]
+      all: [[10, 240], [20, 480], [40, 960]]   # every direction halved (N_r follows n_x)
     figure9:
       theta: [[20, 240], [20, 480], [20, 960], [20, 1920]]
       x: [[10, 480], [20, 480], [40, 480]]
+      all: [[10, 240], [20, 480], [40, 960]]
     figure10:
       theta: [[20, 240], [20, 480], [20, 960]]
       x: [[10, 480], [20, 480], [40, 480]]
+      all: [[10, 240], [20, 480], [40, 960]]
   fields_dir: null        # directory for per-scene fields (.npz), "{figure}" replaced by the
                           # figure name; null: none (set by the rules)

@@ -1,8 +1,9 @@
 """The shell-membrane on the elastic foundation with the displacement-based static friction
 condition of Hypothesis 1 (Section 3), solved on the contact region ω only.
 
-Discrete problem. The foundation unknowns U live on the grid of `model.foundation` (θ
-uniform; x and r optionally graded toward the edges of ω). All rows except those of r = a on
+Discrete problem. The foundation unknowns U live on the grid of `model.foundation` (x and r
+optionally graded toward the edges of ω; θ uniform with finite differences, or clustered at
+the θ-edges of ω with the spectral derivative of `model.theta_grid`, ``theta_grid``). All rows except those of r = a on
 ω̄ = [−ℓ, ℓ] × [−π/2, 0] are the foundation's (Navier–Lamé, u = 0 on ∂Ω₀, zero traction on
 ∂Ω_f). The shell's nodes are the foundation's nodes of ω̄ or a graded subset of them
 (`ContactGrid`); at the other nodes of ω̄ the foundation's traction is the linear interpolant
@@ -28,7 +29,8 @@ foundation's nodes between the shell's): U = A₀⁻¹E y solves every
 foundation row exactly, and the shell rows R_S(Z y) = 0, Z = (A₀⁻¹E) restricted to the nodes
 the shell rows read, are 3n_ω equations for y (a Neumann-to-Dirichlet map of the foundation).
 Z is built once per scene from one θ-DFT solve with 3 n_x,ω loads (θ-translation gives the
-other columns), and reused by every Newton and active-set iteration; the result is the monolithic
+other columns; on the clustered θ-grid, one solve per mode κ ≥ 0 of D₁ and the synthesis with
+its eigenvectors, `ContactSolver._synthesised_responses`), and reused by every Newton and active-set iteration; the result is the monolithic
 solve of the same discrete system (tested).
 
 Friction: a semismooth Newton (primal–dual active-set) iteration. At a node of the limiting
@@ -64,6 +66,7 @@ from model.foundation import (
     module_params,
 )
 from model.operator import DiscreteOperator
+from model.theta_grid import ThetaGrid
 
 
 class ConvergenceError(RuntimeError):
@@ -137,10 +140,17 @@ class ContactGrid:
 
     ndim = 3
 
-    def __init__(self, scene: Scene, shape, grading=(0.0, 0.0), max_spacing=1, stretch=(1, 1)):
+    def __init__(self, scene: Scene, shape, grading=(0.0, 0.0), max_spacing=1, stretch=(1, 1),
+                 theta=None):  # fmt: skip
         full = foundation_grid(scene, shape, stretch=stretch)
         x, th, r = full.axes
         hx, hth, _ = full.h
+        if theta is not None:  # the clustered spectral θ-grid (`model.theta_grid`)
+            if theta.size != shape[1] or grading[1] != 0:
+                raise ValueError(f"{theta.size} θ-nodes for N_θ = {shape[1]}, θ-grading "
+                                 f"{grading[1]} (the shell takes every node)")  # fmt: skip
+            th, hth = theta.nodes, float(theta.spacing().min())
+        self.theta = theta
         ix_all = np.flatnonzero(np.abs(x) <= scene.ell + 1e-9 * hx)
         jt_all = np.flatnonzero((th >= -math.pi / 2 - 1e-9 * hth) & (th <= 1e-9 * hth))
         if not (np.isclose(x[ix_all[0]], -scene.ell) and np.isclose(x[ix_all[-1]], scene.ell)):
@@ -259,8 +269,12 @@ class ContactSolver:
         self.symmetric = bool(solver_cfg["x_symmetric"])
         grading = tuple(solver_cfg.get("shell_grading", (0.0, 0.0)))
         self.stretch = tuple(float(v) for v in solver_cfg.get("foundation_stretch", (1.0, 1.0)))
+        self.theta_key = theta_key(solver_cfg, self.shape)
+        self.theta = ThetaGrid.clustered(*self.theta_key) if self.theta_key else None
+        if self.theta is not None:
+            grading = (grading[0], 0.0)  # the shell takes every node of the clustered grid
         self.grid = ContactGrid(scene, self.shape, grading, solver_cfg.get("shell_max_spacing", 1),
-                                self.stretch)  # fmt: skip
+                                self.stretch, self.theta)  # fmt: skip
         g = self.grid
         # the bonded rows (and the multiplier) always derived: the printed bonded rows agree
         # (up to a factor −a on Norm); the limiting rows of either variant
@@ -350,12 +364,9 @@ class ContactSolver:
         bonded rows' reduced matrix K_b = J_b Z and their loads R_b(0) (bonded rows are
         linear)."""
         g = self.grid
-        nto = g.jt.size
         sources, self.rows_kept = self._basis()
         self.row_pos = np.full(self.m, -1)
         self.row_pos[self.rows_kept] = np.arange(self.rows_kept.size)
-        resp = responses(replace(self.scene, E_bar=1.0), self.shape, sources, self.stretch)
-        resp = resp / self.scene.E_bar
         everywhere = np.ones(self.n, dtype=bool)
         zero = np.zeros(3 * g.size)
         idx_b, R_b0, J_b = self._rows("bonded", zero, everywhere)
@@ -368,19 +379,12 @@ class ContactSolver:
             ]
         ).tocsr()
         self.used = np.unique(np.concatenate([J_b.indices, J_l.indices, J_f.indices]))
-        # Z[used, (σ, q)]: the response to source σ at ω θ-node q is the response to it at
-        # θ index 0 shifted by θ index jt[q] (θ-translation invariance)
-        c_l, node_l = np.divmod(self.used, g.size)
-        i_l, j_l, k_l = g.local.multi_index(node_l)
-        theta_l = g.jt[j_l]
-        i_l = np.searchsorted(g.ix_all, g.ix[i_l])  # the responses are on all x-nodes of ω̄
-        self.Z = np.empty((self.used.size, len(sources) * nto))
-        for q in range(nto):  # the load of shell node q: its hat over the foundation's nodes
-            m = np.flatnonzero(g.P[:, q])
-            shift = (theta_l[:, None] - g.jt_all[m][None, :]) % self.shape[1]
-            self.Z[:, q::nto] = np.einsum(
-                "ums,m->us", resp[shift, c_l[:, None], i_l[:, None], k_l[:, None]], g.P[m, q]
-            )
+        unit = replace(self.scene, E_bar=1.0)
+        if self.theta is None:
+            self.Z = self._shifted_responses(unit, sources)
+        else:
+            self.Z = self._synthesised_responses(unit, sources)
+        self.Z /= self.scene.E_bar
         if self.Z.shape[1] != self.rows_kept.size:
             raise ValueError(f"{self.Z.shape[1]} loads but {self.rows_kept.size} rows")
         pos = self.row_pos[idx_b]
@@ -391,6 +395,53 @@ class ContactSolver:
         self.K_b[pos[keep]] = J_b[np.flatnonzero(keep)][:, self.used] @ self.Z
         # ‖R_S(0)‖ of the bonded rows: the edge loads, the scale of the residuals reported
         self.load_norm = float(np.linalg.norm(self.R_b0))
+
+    def _used_rows(self):
+        """(component, x index among the responses' x-nodes, ω θ-node, r-layer of the top four)
+        of every used local unknown."""
+        g = self.grid
+        c_l, node_l = np.divmod(self.used, g.size)
+        i_l, j_l, k_l = g.local.multi_index(node_l)
+        return c_l, np.searchsorted(g.ix_all, g.ix[i_l]), j_l, k_l
+
+    def _shifted_responses(self, unit: Scene, sources) -> np.ndarray:
+        """Z[used, (σ, q)] on the uniform θ-grid (Ē = 1): the response to source σ at ω θ-node
+        q is the response to it at θ index 0 shifted by θ index jt[q] (θ-translation
+        invariance); the load of shell node q is its hat over the foundation's nodes."""
+        g = self.grid
+        nto = g.jt.size
+        resp = responses(unit, self.shape, sources, self.stretch)
+        c_l, i_l, j_l, k_l = self._used_rows()
+        theta_l = g.jt[j_l]
+        Z = np.empty((self.used.size, len(sources) * nto))
+        for q in range(nto):
+            m = np.flatnonzero(g.P[:, q])
+            shift = (theta_l[:, None] - g.jt_all[m][None, :]) % self.shape[1]
+            Z[:, q::nto] = np.einsum(
+                "ums,m->us", resp[shift, c_l[:, None], i_l[:, None], k_l[:, None]], g.P[m, q]
+            )
+        return Z
+
+    def _synthesised_responses(self, unit: Scene, sources) -> np.ndarray:
+        """Z[used, (σ, q)] on the clustered θ-grid (Ē = 1): with D₁ = V diag(iκ) V⁻¹
+        (`model.theta_grid`) and R_m the mode-m response (`spectral_responses`),
+        Z[(ρ, j), (σ, q)] = Σ_m c_m Re(V[j, m] V⁻¹[m, q] R_m[ρ, σ]), one real matrix product
+        over the ω θ-nodes j, q."""
+        g = self.grid
+        jt, nto = g.jt, g.jt.size
+        kappa, V, Vinv = self.theta.modes()
+        R = spectral_responses(unit, self.shape, sources, self.stretch, self.theta_key)
+        n_m, shape_rs = R.shape[0], R.shape[1:]  # (3, x-nodes, 4 layers, sources)
+        W = (V[jt] * ThetaGrid.pair_weights(kappa))[:, None, :] * Vinv[:, jt].T[None, :, :]
+        W = W.reshape(nto * nto, n_m)  # (j, q) × m
+        R = R.reshape(n_m, -1)
+        Y = (np.hstack([W.real, -W.imag]) @ np.vstack([R.real, R.imag]))
+        Y = Y.reshape(nto, nto, *shape_rs)
+        n_s = shape_rs[-1]
+        c_l, i_l, j_l, k_l = self._used_rows()
+        return np.ascontiguousarray(
+            Y[j_l, :, c_l, i_l, k_l, :].transpose(0, 2, 1).reshape(self.used.size, n_s * nto)
+        )
 
     def mirror(self, values: np.ndarray) -> np.ndarray:
         """With the symmetric solve: values at x > 0 copied from their mirror nodes."""
@@ -541,17 +592,43 @@ def responses(scene: Scene, shape: tuple, sources: tuple, stretch=(1.0, 1.0)) ->
     A₀ is linear in Ē at fixed ν̄ off its Dirichlet rows, so the response for Ē is this one
     (Ē = 1) over Ē."""
     ms = ModeSolver(scene, shape, stretch)
-    n_x, n_theta, n_r = shape
-    g = ContactGrid(scene, shape, stretch=stretch)
+    rhs, rows, xs = _contact_loads(ms, ContactGrid(scene, shape, stretch=stretch), sources)
+    return ms.theta_responses(rhs, rows).reshape(shape[1], 3, xs.size, 4, len(sources))
+
+
+def _contact_loads(ms: ModeSolver, g: ContactGrid, sources):
+    """(rhs, rows, x-nodes): the loads σ = ((c, i, w), ...) on r = a at the x-nodes ``g.ix``
+    in the (component, x, r) ordering of ``ms``, and the rows of the top four r-layers there."""
+    n_x, _, n_r = ms.shape
     rhs = np.zeros((3, n_x, n_r, len(sources)))
     for sigma, parts in enumerate(sources):
         for c, i, w in parts:
             rhs[c, g.ix[i], n_r - 1, sigma] += w
-    rhs = rhs.reshape(ms.n2, len(sources))
-    xs = g.ix
-    c, i, k = np.meshgrid(np.arange(3), xs, np.arange(n_r - 4, n_r), indexing="ij")
-    rows = ((c * n_x + i) * n_r + k).ravel()
-    return ms.theta_responses(rhs, rows).reshape(n_theta, 3, xs.size, 4, len(sources))
+    c, i, k = np.meshgrid(np.arange(3), g.ix, np.arange(n_r - 4, n_r), indexing="ij")
+    return rhs.reshape(ms.n2, len(sources)), ((c * n_x + i) * n_r + k).ravel(), g.ix
+
+
+@functools.lru_cache(maxsize=16)
+def spectral_responses(scene: Scene, shape: tuple, sources: tuple, stretch, theta: tuple):
+    """resp[m, c', i_l, k_l, σ] (complex): as `responses`, in the mode κ_m ≥ 0 of the
+    clustered θ-grid ``ThetaGrid.clustered(*theta)`` (`ModeSolver.spectral_responses`)."""
+    ms = ModeSolver(scene, shape, stretch)
+    grid = ThetaGrid.clustered(*theta)
+    rhs, rows, xs = _contact_loads(ms, ContactGrid(scene, shape, stretch=stretch, theta=grid),
+                                   sources)  # fmt: skip
+    kappa, _, _ = grid.modes()
+    return ms.spectral_responses(kappa, rhs, rows).reshape(kappa.size, 3, xs.size, 4, -1)
+
+
+def theta_key(solver_cfg: dict, shape) -> tuple | None:
+    """(N_θ, n_ω, width) of the clustered θ-grid of ``solver_cfg["theta_grid"]`` (None: the
+    uniform grid): N_θ = shape[1], n_ω = ⌊3(N_θ − 1)/8⌋ intervals across ω (3/8 of the nodes
+    on a quarter of the circle)."""
+    spec = solver_cfg.get("theta_grid")
+    if not spec:
+        return None
+    n_theta = int(shape[1])
+    return n_theta, 3 * (n_theta - 1) // 8, float(spec["width"])
 
 
 @functools.lru_cache(maxsize=64)
@@ -575,16 +652,20 @@ def local_to_full(grid: ContactGrid) -> np.ndarray:
 
 def monolithic_solve(scene: Scene, shape: tuple, solver_cfg: dict, limiting: np.ndarray):
     """Reference: Newton on the full 3-D sparse system for a fixed limiting map, each step a
-    sparse direct solve: A₀ rows off ω̄, the shell rows at the shell nodes of ω̄, and at the
-    other nodes of ω̄ on r = a (a graded shell grid) A₀'s traction row equal to the θ-
-    interpolant of the traction rows at the shell nodes (`ContactGrid.P`). Returns U."""
+    sparse direct solve: A₀ rows off ω̄ (on a clustered θ-grid: `ModeSolver.spectral_matrix`),
+    the shell rows at the shell nodes of ω̄, and at the other nodes of ω̄ on r = a (a graded
+    shell grid) A₀'s traction row equal to the θ-interpolant of the traction rows at the
+    shell nodes (`ContactGrid.P`). Returns U."""
     from scipy.sparse.linalg import spsolve
 
     from model.foundation import foundation_system, linear_matrix
 
     fast = ContactSolver(scene, shape, solver_cfg)
     g = fast.grid
-    A0 = linear_matrix(foundation_system(g.full, scene)).tolil()
+    if fast.theta is None:
+        A0 = linear_matrix(foundation_system(g.full, scene)).tolil()
+    else:  # the spectral θ-derivative of the clustered grid (dense in θ)
+        A0 = ModeSolver(scene, shape, fast.stretch).spectral_matrix(fast.theta).tolil()
     cols = local_to_full(g)
     surface_full = cols[: g.size][g.surface]  # full node index of the ω̄ nodes (component 0)
     shell_rows = np.concatenate([k * g.full.size + surface_full for k in range(3)])

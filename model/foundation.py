@@ -327,6 +327,25 @@ class ModeSolver:
         A = sum(self.blocks[o] * np.exp(2j * np.pi * k * o / n_theta) for o in (-1, 0, 1))
         return sps.csc_matrix(sps.diags(1 / self.D) @ A @ sps.diags(self.D))
 
+    def spectral_matrix(self, theta) -> sps.csr_matrix:
+        """A₀ with the spectral θ-derivative of ``theta`` (`model.theta_grid.ThetaGrid`, of
+        N_θ nodes) in place of the θ-differences: K₀ ⊗ I + K₂ ⊗ D₁² + K₁ ⊗ D₁, K₀ = M₀ + M₁ +
+        M₋₁, K₂ = (h²/2)(M₁ + M₋₁), K₁ = h(M₁ − M₋₁) (the slab's θ-stencil, spacing h;
+        `spectral_responses`), in the grid's ordering (component, then the nodes (x, θ, r) in
+        C order). Dense in θ: a reference for small grids."""
+        n_x, n_theta, n_r = self.shape
+        if theta.size != n_theta:
+            raise ValueError(f"{theta.size} θ-nodes for a solver of N_θ = {n_theta}")
+        h = 2 * np.pi / n_theta
+        M = self.blocks
+        D1 = theta.derivative()
+        A = (sps.kron(M[0] + M[1] + M[-1], sps.identity(n_theta))
+             + sps.kron((h**2 / 2) * (M[1] + M[-1]), sps.csr_matrix(D1 @ D1))
+             + sps.kron(h * (M[1] - M[-1]), sps.csr_matrix(D1)))  # fmt: skip
+        c, i, j, k = np.unravel_index(np.arange(3 * n_x * n_theta * n_r), (3, n_x, n_theta, n_r))
+        perm = ((c * n_x + i) * n_r + k) * n_theta + j  # grid index -> Kronecker index
+        return sps.csr_matrix(A.tocsr()[perm][:, perm].real)
+
     def fold(self):
         """(P, R) of the x → −x symmetric subspace: U = P U_h with U(c, −x, r) = p_c U(c, x, r),
         p = (−1, 1, 1) (u¹ odd), U_h the values at x ≤ 0 without u¹ at x = 0 (zero); R keeps the
@@ -509,10 +528,32 @@ class ModeSolver:
         index 0 and zero elsewhere; ``rhs`` real (n2, m) and ``rows`` (default: all) in the
         (component, x, r) ordering of ``n2``; returns shape (N_θ, len(rows), m). The DFT in θ
         of such a load is ``rhs`` in every mode, so this is ``np.fft.irfft(self.solve_hat(
-        rhs.astype(complex), rows=rows), n=N_θ, axis=0)`` (equal to round-off; tested), by:
+        rhs.astype(complex), rows=rows), n=N_θ, axis=0)`` (equal to round-off; tested); the
+        modes are solved by `_mode_solutions` with (c_k, s_k) = (cos φ_k, sin φ_k)."""
+        n_theta = self.shape[1]
+        phi = 2 * np.pi * np.arange(n_theta // 2 + 1) / n_theta
+        out = self._mode_solutions(rhs, rows, np.cos(phi), np.sin(phi))
+        return scipy.fft.irfft(out, n=n_theta, axis=0, overwrite_x=True)
 
-        - per mode k = 0 … N_θ/2: U_k = D x, (B₀ + cos φ_k B_c + sin φ_k B_s) x = D⁻¹f
-          (`real_blocks`), whose real part (components 0, 2: f) and imaginary part
+    def spectral_responses(self, kappa, rhs, rows=None) -> np.ndarray:
+        """U_m[ρ, σ], shape (len(kappa), len(rows), m), complex: the response of the foundation
+        with the spectral θ-derivative of `model.theta_grid` (∂_θ → iκ, ∂²_θ → −κ²) in its
+        mode κ_m to the load ``rhs`` (as in `theta_responses`). The θ-stencil of the slab
+        (spacing h = 2π/N_θ) is u_{j±1} = u_j ± h∂_θu + (h²/2)∂²_θu + …, so its modes are
+        B₀ + c B_c + s B_s with (c, s) = (1 − (κh)²/2, κh) (`_mode_solutions`)."""
+        kappa = np.asarray(kappa, dtype=float)
+        if np.any(np.diff(kappa) < 0) or kappa[0] < 0:
+            raise ValueError("kappa must be ascending and ≥ 0 (the r-truncation follows it)")
+        kh = kappa * (2 * np.pi / self.shape[1])
+        return self._mode_solutions(rhs, rows, 1 - kh**2 / 2, kh)
+
+    def _mode_solutions(self, rhs, rows, cos_k, sin_k) -> np.ndarray:
+        """U_k[ρ, σ] (complex, shape (K, len(rows), m)) for the mode matrices
+        D⁻¹A_kD = B₀ + c_k B_c + s_k B_s (`real_blocks`), the modes in an order in which they
+        decay ever faster with depth:
+
+        - per mode: U_k = D x, (B₀ + c_k B_c + s_k B_s) x = D⁻¹f, whose real part
+          (components 0, 2: f) and imaginary part
           (component 1: −f) are solved as real columns, the zero columns skipped; a
           right-hand side symmetric under x → −x (u¹ odd) on x ≤ 0 only (`fold`;
           ``self.folded``); the rows u = 0 of ∂Ω₀ left out if unloaded (their u is 0);
@@ -526,8 +567,8 @@ class ModeSolver:
           + 2 (loads above the cut). Rows below the cut are 0. ``self.depths``: the layers
           solved per mode (N_r: all); ``self.resolves``: the solves repeated deeper.
         """
-        n_x, n_theta, n_r = self.shape
-        K = n_theta // 2 + 1
+        n_x, _, n_r = self.shape
+        K = len(cos_k)
         rhs = np.asarray(rhs)
         if np.iscomplexobj(rhs) or rhs.ndim != 2 or rhs.shape[0] != self.n2:
             raise ValueError(f"rhs must be real of shape ({self.n2}, m), not {rhs.dtype} "
@@ -549,7 +590,7 @@ class ModeSolver:
         G = np.hstack([g_re[:, cols_re], g_im[:, cols_im]])
         self.depths, self.resolves = np.full(K, n_r), 0
         if G.shape[1] == 0:
-            return np.zeros((n_theta, rows.size, m))
+            return np.zeros((K, rows.size, m), dtype=complex)
         # U = D P x at the rows: x's real column j goes to the real part of output column
         # cols_re[j] (components 0, 2) or to its imaginary part (component 1: D = i); an
         # imaginary column to the imaginary part, or to the real part with sign −1
@@ -573,8 +614,7 @@ class ModeSolver:
         d = n_r
         gathers = {}
         for k in range(K):
-            phi = 2 * np.pi * k / n_theta
-            c, s = math.cos(phi), math.sin(phi)
+            c, s = float(cos_k[k]), float(sin_k[k])
             while True:
                 T, lu = self._truncated(red, d, drop, c, s)
                 lu = lu or T.factor(c, s, self.PIVOT)
@@ -597,5 +637,4 @@ class ModeSolver:
                 tail[T.layers] = (per_layer / top).max(axis=1)
                 met = np.flatnonzero(tail[d_low - 1 :] <= self.TAIL)
                 d = d_low + int(met[0]) if met.size else d
-        return scipy.fft.irfft(out.view(np.complex128)[..., 0], n=n_theta, axis=0,
-                               overwrite_x=True)  # fmt: skip
+        return out.view(np.complex128)[..., 0]

@@ -62,6 +62,18 @@ def test_reduced_solve_equals_monolithic_solve(limiting_full):
     assert_equals_monolithic_solve(solver, sol, SHAPE, SOLVER)
 
 
+def test_clustered_theta_reduced_solve_equals_monolithic_solve():
+    """On the clustered spectral θ-grid (`model.theta_grid`; Z synthesised from the modes of
+    D₁) with a foundation graded in x and r, the reduced solve is the monolithic Newton
+    solve of the 3-D system with the spectral θ-derivative."""
+    clustered = dict(theta_grid={"width": 0.01}, foundation_stretch=(4.0, 8.0))
+    shape = (9, 17, 8)
+    solver, sol = solve(shape=shape, **clustered)
+    assert solver.grid.jt.size == 7 and solver.theta.spacing().min() < 0.25 * 2 * np.pi / 17
+    assert sol.limiting.any() and not sol.limiting.all()
+    assert_equals_monolithic_solve(solver, sol, shape, {**SOLVER, **clustered})
+
+
 @pytest.mark.parametrize(
     "shape, grading, stretch, n_shell",
     [((9, 48, 6), (0.0, 4.0), (1, 1), (5, 8)), ((13, 32, 6), (16.0, 4.0), (1, 1), (5, 7)),

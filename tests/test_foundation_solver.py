@@ -120,12 +120,12 @@ def test_symmetric_right_hand_side_is_solved_on_half_the_grid():
     assert rel < 1e-11, f"folded and monolithic solves differ by {rel:.3g}"
 
 
-def contact_loads(ms: ModeSolver, scene: Scene, symmetric: bool):
+def contact_loads(ms: ModeSolver, scene: Scene, symmetric: bool, theta=None):
     """Unit loads on r = a over the contact region's x-nodes as `model.contact.responses`
     builds them: with ``symmetric``, the pairs of ContactSolver._basis (u¹ odd in x); the
     rows: the top four r-layers over those x-nodes and one more on each side."""
     n_x, _, n_r = ms.shape
-    ix = contact.ContactGrid(scene, ms.shape).ix
+    ix = contact.ContactGrid(scene, ms.shape, theta=theta).ix
     center = ix.size // 2
     if symmetric:
         sources = [((c, i, 1.0), (c, ix.size - 1 - i, -1.0 if c == 0 else 1.0))
@@ -199,3 +199,50 @@ def test_real_blocks_give_every_mode_matrix():
         A = ms.mode_matrix(k)
         diff = abs(B0 + np.cos(phi) * Bc + np.sin(phi) * Bs - A).max()
         assert diff <= 1e-13 * abs(A).max(), f"mode {k}: {diff:.3g}"
+
+
+@pytest.fixture(scope="module")
+def spectral_system():
+    """A clustered θ-grid, its foundation and the LU of the 3-D spectral matrix."""
+    from model.theta_grid import ThetaGrid
+
+    scene = Scene(**PAPER)
+    theta = ThetaGrid.clustered(25, 10, 0.002)
+    shape = (9, theta.size, 20)
+    A = ModeSolver(scene, shape, stretch=(1.0, 16.0)).spectral_matrix(theta).tocsc()
+    return scene, theta, shape, A, spla.splu(A)
+
+
+@pytest.mark.parametrize("symmetric", [True, False])
+def test_spectral_responses_equal_the_monolithic_spectral_solve(spectral_system, symmetric):
+    """On a clustered θ-grid (`model.theta_grid`): the mode responses, synthesised with the
+    eigenvectors of D₁ (U = Σ_m c_m Re(V_m (V⁻¹F)_m)), solve the 3-D system with the spectral
+    θ-derivative to round-off (backward error ‖AU − F‖/(‖A‖ ‖U‖) below 1e-15; measured 2e-18)
+    and equal its sparse direct solve to the conditioning of that system (measured 1.7e-10
+    relative on all rows, the direct solve's own residual twice the modes'), for loads on
+    r = a at two θ-nodes, on a grid where the r-truncation of the high modes happens."""
+    from model.theta_grid import ThetaGrid
+
+    scene, theta, shape, A, lu = spectral_system
+    ms = ModeSolver(scene, shape, stretch=(1.0, 16.0))
+    rhs, rows = contact_loads(ms, scene, symmetric, theta)
+    kappa, V, Vinv = theta.modes()
+    U_modes = ms.spectral_responses(kappa, rhs, rows)
+    assert ms.folded is symmetric and ms.depths.min() < shape[2], "no mode was truncated"
+    n_x, n_theta, n_r = shape
+    c, i, k = np.unravel_index(rows, (3, n_x, n_r))
+    weights = ThetaGrid.pair_weights(kappa)
+    all_modes = ms.spectral_responses(kappa, rhs, np.arange(ms.n2))
+    for q in (0, 5):
+        F = np.zeros((3, n_x, n_theta, n_r, rhs.shape[1]))
+        F[:, :, q] = rhs.reshape(3, n_x, n_r, -1)
+        F = F.reshape(A.shape[0], -1)
+        U_all = np.einsum("jm,m,mrs->jrs", V * weights, Vinv[:, q], all_modes).real
+        U_all = np.moveaxis(U_all.reshape(n_theta, 3, n_x, n_r, -1), 0, 2).reshape(F.shape)
+        backward = np.abs(A @ U_all - F).max() / (spla.norm(A, np.inf) * np.abs(U_all).max())
+        assert backward < 1e-15, f"backward error {backward:.3g}"
+        U = np.einsum("jm,m,mrs->jrs", V * weights, Vinv[:, q], U_modes).real
+        ref = lu.solve(F).reshape(3, n_x, n_theta, n_r, -1)
+        ref = np.moveaxis(ref[c, i, :, k], 1, 0)  # (θ, row, load)
+        rel = np.abs(U - ref).max() / np.abs(ref).max()
+        assert rel < 1e-9, f"spectral responses and the 3-D solve differ by {rel:.3g}"
