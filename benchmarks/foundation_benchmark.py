@@ -33,8 +33,7 @@ import pandas as pd
 import yaml
 
 import model.contact as contact
-from model.foundation import grid_shape
-from model.foundation_results import numerics, scenes
+from model.foundation_results import numerics, scenes, shape_of
 from model.products import compute, write_csv
 
 
@@ -125,24 +124,27 @@ def main(argv=None) -> int:
         )
         print(f"{case:55s} {str(shape):16s} median {median:8.2f} s", file=sys.stderr)
 
-    shape = grid_shape(scenes(cfg, "figure8")[0][1], *grid)
+    shape = shape_of(scenes(cfg, "figure8")[0][1], solver, grid)
     if not args.skip_solver:
         base = scenes(cfg, "figure8")[0][1]
-        small = {**solver, "x_symmetric": False, "band_fraction": 0.25}
+        small = {**solver, "x_symmetric": False, "band_fraction": 0.25, "n_r": None,
+                 "foundation_stretch": [4.0, 8.0]}  # fmt: skip
+        if solver.get("theta_grid"):  # a clustering these few nodes can resolve
+            small["theta_grid"] = {"width": 0.01}
         for n_x, n_theta in ((4, 12), (8, 24)):
-            shape = grid_shape(base, n_x, n_theta)
+            shape = shape_of(base, small, (n_x, n_theta))
             if n_x == 4:  # the monolithic 3-D solve grows fast with the grid (13 s at 9x48x7)
                 limiting = contact.ContactSolver(base, shape, small).solve().limiting
                 row("monolithic sparse Newton (paper scene)", shape,
                     timed(lambda s=shape, m=limiting: contact.monolithic_solve(base, s, small, m),
                           args.repeats), args.repeats)  # fmt: skip
-            row("reduced theta-DFT solve, full (paper scene)", shape,
+            row("reduced solve, full (paper scene)", shape,
                 timed(lambda s=shape: contact.ContactSolver(base, s, small).solve(), args.repeats),
                 args.repeats)  # fmt: skip
-            row("reduced theta-DFT solve, x-symmetric (paper scene)", shape,
+            row("reduced solve, x-symmetric (paper scene)", shape,
                 timed(lambda s=shape: contact.ContactSolver(base, s, {**small, "x_symmetric": True})
                       .solve(), args.repeats), args.repeats)  # fmt: skip
-        shape = grid_shape(base, *grid)
+        shape = shape_of(base, solver, grid)
         row(
             "one scene, figure grid (cold)",
             shape,

@@ -90,14 +90,17 @@ foundation:
   figure10:
     a0: [0.25, 0.30, 0.35, 0.40, 0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75]
   numerics:
-    n_x_contact: 20       # grid intervals across [-ell, ell] (L/ell times as many across [-L, L])
-    n_theta_contact: 480  # grid intervals across [-pi/2, 0] (a h_theta = 0.0033); N_theta = 4x
-    foundation_stretch: [8.0, 8.0]  # geometric grading, largest/smallest spacing, in x toward
-                          # +-ell and in r toward a (theta uniform: the DFT); N_r - 1 = the
-                          # intervals of a uniform grid with h_r ~ (2 ell / n_x_contact)
-    shell_grading: [0.0, 76.0]  # the shell's nodes: 1 + G d foundation spacings apart at d
+    n_x_contact: 16       # grid intervals across [-ell, ell] (L/ell times as many across [-L, L])
+    n_theta_contact: 60   # grid intervals across [-pi/2, 0]; clustered: N_theta = 8/3 60 + 1 = 161
+    theta_grid:           # null: uniform theta, finite differences, N_theta = 4 n_theta_contact
+      width: 1.0e-5       # clustered at theta = -pi/2, 0 down to spacings ~ this (model/theta_grid.py)
+    n_r: 61               # r-nodes (null: an r-spacing close to the mean x-spacing)
+    foundation_stretch: [256.0, 16384.0]  # geometric grading, largest/smallest spacing, in x
+                          # toward +-ell and in r toward a; paper/errata.md, Section 3.3
+    shell_grading: [0.0, 0.0]  # the shell's nodes: 1 + G d foundation spacings apart at d
                           # (length, radians) from the nearer edge of omega, at most
-    shell_max_spacing: 8  # this many (G = 0: every foundation node); see paper/errata.md
+    shell_max_spacing: 1  # this many (G = 0: every foundation node; the clustered theta-grid
+                          # always puts the shell on every node)
     x_symmetric: true     # solve for x -> -x symmetric loads only (tested against the full solve)
     limiting_variant: derived   # derived | printed: limiting-equilibrium rows (paper/errata.md)
     newton_rtol: 1.0e-10  # Newton step |dy|/|y| (the paper's |1 - |u_m+1|/|u_m|| < 1e-10)
@@ -106,20 +109,31 @@ foundation:
                                 # limiting set
     cycle_multiplier_rtol: 1.0e-2  # a two-cycle of nodes at the limit is frozen limiting and
                                    # accepted if their lambda >= -this max|lambda| (measured on
-                                   # the figure grid: up to 4.9e-3; paper/errata.md)
+                                   # the figure grid: see paper/errata.md)
     band_fraction: 0.1    # converging measure: omega less a band of 1/10 of each side's extent
-  grid_study:             # one scene per figure; sequences through the figure grid (20, 480)
-    figure8:              # (n_x_contact, n_theta_contact); paper/errata.md, Section 3.3
-      theta: [[20, 240], [20, 480], [20, 960], [20, 1920]]
-      x: [[10, 480], [20, 480], [40, 480]]
-      all: [[10, 240], [20, 480], [40, 960]]   # every direction halved (N_r follows n_x)
+  grid_study:             # one scene per figure; sequences through the figure grid; a grid is
+    figure8:              # [n_x_contact, n_theta_contact] or numerics overrides (theta_width:
+      theta:              # the clustered grid's width); paper/errata.md, Section 3.3
+        - {n_theta_contact: 30, theta_width: 4.0e-5}
+        - {n_theta_contact: 60, theta_width: 1.0e-5}
+        - {n_theta_contact: 120, theta_width: 2.5e-6}
+      x: [[16, 60], [30, 60], [60, 60]]
+      r: [{n_r: 41}, {n_r: 61}, {n_r: 81}]
     figure9:
-      theta: [[20, 240], [20, 480], [20, 960], [20, 1920]]
-      x: [[10, 480], [20, 480], [40, 480]]
-      all: [[10, 240], [20, 480], [40, 960]]
+      theta:
+        - {n_theta_contact: 30, theta_width: 4.0e-5}
+        - {n_theta_contact: 60, theta_width: 1.0e-5}
+        - {n_theta_contact: 120, theta_width: 2.5e-6}
+      x: [[16, 60], [30, 60], [60, 60]]
+      r: [{n_r: 41}, {n_r: 61}, {n_r: 81}]
+      width: [{theta_width: 1.6e-4}, {theta_width: 4.0e-5}, {theta_width: 1.0e-5},
+              {theta_width: 2.5e-6}]   # the clustering alone, at N_theta = 161
     figure10:
-      theta: [[20, 240], [20, 480], [20, 960]]
-      x: [[10, 480], [20, 480], [40, 480]]
-      all: [[10, 240], [20, 480], [40, 960]]
+      theta:
+        - {n_theta_contact: 30, theta_width: 4.0e-5}
+        - {n_theta_contact: 60, theta_width: 1.0e-5}
+        - {n_theta_contact: 120, theta_width: 2.5e-6}
+      x: [[16, 60], [30, 60], [60, 60]]
+      r: [{n_r: 41}, {n_r: 61}, {n_r: 81}]
   fields_dir: null        # directory for per-scene fields (.npz), "{figure}" replaced by the
                           # figure name; null: none (set by the rules)

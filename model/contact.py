@@ -2,13 +2,13 @@
 condition of Hypothesis 1 (Section 3), solved on the contact region ω only.
 
 Discrete problem. The foundation unknowns U live on the grid of `model.foundation` (x and r
-optionally graded toward the edges of ω; θ uniform with finite differences, or clustered at
-the θ-edges of ω with the spectral derivative of `model.theta_grid`, ``theta_grid``). All rows except those of r = a on
-ω̄ = [−ℓ, ℓ] × [−π/2, 0] are the foundation's (Navier–Lamé, u = 0 on ∂Ω₀, zero traction on
-∂Ω_f). The shell's nodes are the foundation's nodes of ω̄ or a graded subset of them
-(`ContactGrid`); at the other nodes of ω̄ the foundation's traction is the linear interpolant
-of the load y at the shell's nodes, and at the shell's nodes the three rows are the shell's
-(generated from ``derivations.shell.shell_equations``):
+optionally graded toward the edges of ω; θ uniform with finite differences, or clustered at the
+θ-edges of ω with the spectral derivative of `model.theta_grid`: ``theta_grid``). All rows
+except those of r = a on ω̄ = [−ℓ, ℓ] × [−π/2, 0] are the foundation's (Navier–Lamé, u = 0 on
+∂Ω₀, zero traction on ∂Ω_f). The shell's nodes are the foundation's nodes of ω̄ or a graded
+subset of them (`ContactGrid`); at the other nodes of ω̄ the foundation's traction is the linear
+interpolant of the load y at the shell's nodes, and at the shell's nodes the three rows are the
+shell's (generated from ``derivations.shell.shell_equations``):
 
 - interior of ω, bonded: Tan¹, Tan², Norm (∇_α τ^αβ − t^β/h = 0, b_αβ τ^αβ − T³₃/h = 0);
 - interior of ω, limiting equilibrium: ν_F Tan^β(ū) − ½(u^β/s) Norm(ū) = 0 and the
@@ -30,8 +30,8 @@ foundation row exactly, and the shell rows R_S(Z y) = 0, Z = (A₀⁻¹E) restri
 the shell rows read, are 3n_ω equations for y (a Neumann-to-Dirichlet map of the foundation).
 Z is built once per scene from one θ-DFT solve with 3 n_x,ω loads (θ-translation gives the
 other columns; on the clustered θ-grid, one solve per mode κ ≥ 0 of D₁ and the synthesis with
-its eigenvectors, `ContactSolver._synthesised_responses`), and reused by every Newton and active-set iteration; the result is the monolithic
-solve of the same discrete system (tested).
+its eigenvectors, `ContactSolver._synthesised_responses`), and reused by every Newton and
+active-set iteration; the result is the monolithic solve of the same discrete system (tested).
 
 Friction: a semismooth Newton (primal–dual active-set) iteration. At a node of the limiting
 set 𝒜 the limiting rows hold; elsewhere the bonded rows. With the multiplier
@@ -628,7 +628,7 @@ def theta_key(solver_cfg: dict, shape) -> tuple | None:
     if not spec:
         return None
     n_theta = int(shape[1])
-    return n_theta, 3 * (n_theta - 1) // 8, float(spec["width"])
+    return n_theta, 3 * (n_theta - 1) // 8, float(dict(spec)["width"])
 
 
 @functools.lru_cache(maxsize=64)
@@ -638,7 +638,12 @@ def _solve_cached(scene: Scene, shape: tuple, solver_items: tuple) -> Solution:
 
 def solve_scene(scene: Scene, shape: tuple, solver_cfg: dict) -> Solution:
     """Solve one scene (cached per process: the figures share scenes)."""
-    items = ((k, tuple(v) if isinstance(v, list) else v) for k, v in solver_cfg.items())
+    def frozen(v):
+        if isinstance(v, dict):
+            return tuple(sorted(v.items()))
+        return tuple(v) if isinstance(v, list) else v
+
+    items = ((k, frozen(v)) for k, v in solver_cfg.items())
     return _solve_cached(scene, tuple(shape), tuple(sorted(items)))
 
 

@@ -15,6 +15,12 @@ the stencil. A discrete Fourier transform in θ decouples A₀ U = f into N_θ/2
 (x, r) problems (real data: the other modes are complex conjugates); the solution equals the
 monolithic sparse solve of the same discrete system to round-off (tested).
 
+On the clustered θ-grid of `model.theta_grid` the θ-stencil is read as u_{j±1} = u_j ±
+h∂_θu + (h²/2)∂²_θu (h the slab's spacing) with the spectral ∂_θ = D₁, ∂²_θ = D₁²
+(`ModeSolver.spectral_matrix`, the monolithic reference); D₁'s eigenvectors decouple it into
+one (x, r) problem per eigenvalue iκ, the mode matrix of the uniform grid with
+(cos φ, sin φ) → (1 − (κh)²/2, κh) (`ModeSolver.spectral_responses`).
+
 Loads on r = a at one θ (the responses `model.contact.responses` needs): every mode has the
 same right-hand side, each mode matrix is one real combination B₀ + cos φ_k B_c + sin φ_k B_s
 of three fixed sparse matrices, and mode k decays with depth below r = a the faster the
@@ -94,18 +100,24 @@ class Scene:
         }  # fmt: skip
 
 
-def grid_shape(scene: Scene, n_x_contact: int, n_theta_contact: int) -> tuple[int, int, int]:
+def grid_shape(scene: Scene, n_x_contact: int, n_theta_contact: int, clustered: bool = False,
+               n_r: int | None = None) -> tuple[int, int, int]:  # fmt: skip
     """(N_x, N_θ, N_r) with ``n_x_contact`` intervals across [−ℓ, ℓ] and ``n_theta_contact``
-    across [−π/2, 0] (so that ±ℓ, −π/2 and 0 are nodes), and an r-spacing as close as possible
-    to the x-spacing."""
+    across [−π/2, 0] (so that ±ℓ, −π/2 and 0 are nodes): N_θ = 4 n_θ on the uniform θ-grid,
+    N_θ = 8n_θ/3 + 1 on the ``clustered`` one (`model.theta_grid`; 3/8 of the nodes on ω);
+    ``n_r`` r-nodes, by default an r-spacing as close as possible to the x-spacing."""
     ratio = scene.L / scene.ell
     if abs(n_x_contact * ratio - round(n_x_contact * ratio)) > 1e-9:
         raise ParameterError(
             f"n_x_contact * L/ell = {n_x_contact * ratio} must be an integer (±ell on nodes)"
         )
-    h_x = 2 * scene.ell / n_x_contact
-    n_r = max(4, round((scene.a - scene.a0) / h_x) + 1)
-    return round(n_x_contact * ratio) + 1, 4 * int(n_theta_contact), n_r
+    if clustered and n_theta_contact % 3:
+        raise ParameterError(f"n_theta_contact = {n_theta_contact}: the clustered θ-grid "
+                             "needs a multiple of 3 (N_θ = 8 n/3 + 1)")  # fmt: skip
+    n_theta = 8 * int(n_theta_contact) // 3 + 1 if clustered else 4 * int(n_theta_contact)
+    if n_r is None:
+        n_r = round((scene.a - scene.a0) * n_x_contact / (2 * scene.ell)) + 1
+    return round(n_x_contact * ratio) + 1, n_theta, max(4, int(n_r))
 
 
 def foundation_module():
@@ -269,7 +281,8 @@ class ModeSolver:
     θ → −θ maps u² to −u², so every coupling of u² with u¹, u³ is odd in θ-differences:
     with D = diag(1, i, 1) over the components, D⁻¹ A_k D is real (checked), and each mode
     costs one real LU. Modes are factored one at a time and not kept (memory).
-    `theta_responses` is the fast path for loads at one θ (see there).
+    `theta_responses` is the fast path for loads at one θ (see there); `spectral_responses`
+    the same per mode of the clustered spectral θ-grid (`model.theta_grid`).
     """
 
     SLAB = 5
@@ -412,8 +425,19 @@ class ModeSolver:
     # -- loads at θ index 0: the response at every θ (`model.contact.responses`) -------------
     TAIL = 1e-15  # r-truncation: the response on the layer above the cut, relative to its max
     MIN_LAYERS = 4  # r-layers always solved (the shell rows read the top four)
+    DEPTH_GROWTH = 1.25  # truncation depths are rounded up to MIN_LAYERS · 1.25^j: each new
+    # depth costs a choice of ordering (three trial factorizations, `_truncated`)
     PIVOT = 0.0  # SuperLU diag_pivot_thresh: diagonal pivots (symmetric orderings), unless 0
     ORDERINGS = ("nested dissection", "x-major", "MMD_AT_PLUS_A")
+
+    @classmethod
+    def _depth(cls, d: int, n_r: int) -> int:
+        """The least depth ⌈MIN_LAYERS · DEPTH_GROWTH^j⌉ ≥ d, at most n_r."""
+        depth, j = cls.MIN_LAYERS, 0
+        while depth < min(d, n_r):
+            j += 1
+            depth = math.ceil(cls.MIN_LAYERS * cls.DEPTH_GROWTH**j - 1e-9)
+        return min(n_r, depth)
 
     def real_blocks(self) -> tuple[sps.csr_matrix, sps.csr_matrix, sps.csr_matrix]:
         """(B₀, B_c, B_s), real, with D⁻¹A_kD = B₀ + cos φ_k B_c + sin φ_k B_s, φ_k = 2πk/N_θ:
@@ -564,7 +588,8 @@ class ModeSolver:
           ``TAIL`` times its maximum; otherwise d grows and the mode is solved again. k = 0 is
           solved on all layers; each next mode starts from the least d whose layer above the
           cut met that bound in this mode, d ≥ ``MIN_LAYERS`` and ≥ the deepest loaded layer
-          + 2 (loads above the cut). Rows below the cut are 0. ``self.depths``: the layers
+          + 2 (loads above the cut), rounded up to one of a geometric set of depths
+          (`_depth`). Rows below the cut are 0. ``self.depths``: the layers
           solved per mode (N_r: all); ``self.resolves``: the solves repeated deeper.
         """
         n_x, _, n_r = self.shape
@@ -623,7 +648,7 @@ class ModeSolver:
                 top = size.max(axis=0)
                 if d >= n_r or np.all(size[T.last].max(axis=0) <= self.TAIL * top):
                     break
-                d = min(n_r, d + max(2, d // 2))
+                d = self._depth(d + max(2, d // 2), n_r)
                 self.resolves += 1
             self.depths[k] = d
             if d not in gathers:
@@ -636,5 +661,5 @@ class ModeSolver:
                 per_layer = np.maximum.reduceat(size[T.by_layer], T.starts, axis=0)
                 tail[T.layers] = (per_layer / top).max(axis=1)
                 met = np.flatnonzero(tail[d_low - 1 :] <= self.TAIL)
-                d = d_low + int(met[0]) if met.size else d
+                d = self._depth(d_low + int(met[0]), n_r) if met.size else d
         return out.view(np.complex128)[..., 0]

@@ -39,15 +39,23 @@ def base_scene(cfg: dict) -> Scene:
     return Scene(**{k: float(s[k]) for k in SCENE_KEYS})
 
 
-def numerics(cfg: dict, figure: str | None = None) -> tuple[dict, tuple[int, int]]:
+def numerics(cfg: dict, figure: str | None = None, overrides=None) -> tuple[dict, tuple]:
     """(solver settings, (n_x_contact, n_theta_contact)): ``foundation.numerics``, updated by
     the figure's own ``numerics`` entry if it has one (a figure whose scenes need a finer
-    grid)."""
+    grid), then by ``overrides`` (a grid of the grid study)."""
     n = dict(cfg["foundation"]["numerics"])
     if figure is not None:
         n.update(cfg["foundation"][figure].get("numerics", {}))
+    n.update(overrides or {})
     grid = (int(n.pop("n_x_contact")), int(n.pop("n_theta_contact")))
     return n, grid
+
+
+def shape_of(scene: Scene, solver: dict, grid: tuple) -> tuple[int, int, int]:
+    """The grid shape of ``scene`` for the solver settings and (n_x_contact, n_theta_contact)
+    of `numerics` (`model.foundation.grid_shape`)."""
+    return grid_shape(scene, *grid, clustered=bool(solver.get("theta_grid")),
+                      n_r=solver.get("n_r"))  # fmt: skip
 
 
 def scenes(cfg: dict, figure: str) -> list[tuple[float, Scene]]:
@@ -132,7 +140,7 @@ def figure_table(cfg: dict, figure: str) -> pd.DataFrame:
     were obtained (limiting fraction, iterations, residual, grid)."""
     solver, grid = numerics(cfg, figure)
     todo = scenes(cfg, figure)  # all parameters validated before the first solve
-    solved = [(v, solve_scene(sc, grid_shape(sc, *grid), solver)) for v, sc in todo]
+    solved = [(v, solve_scene(sc, shape_of(sc, solver, grid), solver)) for v, sc in todo]
     first, cols = COLUMNS[figure]
     rows = [{first: v, **{k: measures(sol)[k] for k in cols + DIAGNOSTICS}} for v, sol in solved]
     fields_dir = cfg["foundation"].get("fields_dir")
@@ -157,26 +165,43 @@ def figure10(cfg: dict) -> pd.DataFrame:
     return figure_table(cfg, "figure10")
 
 
+def study_grid(entry) -> dict:
+    """The numerics overrides of one grid of ``foundation.grid_study``: [n_x_contact,
+    n_theta_contact], or a mapping of numerics keys (``theta_width`` sets the width of the
+    clustered θ-grid)."""
+    if not isinstance(entry, dict):
+        n_x, n_theta = entry
+        return {"n_x_contact": n_x, "n_theta_contact": n_theta}
+    entry = dict(entry)
+    if "theta_width" in entry:
+        entry["theta_grid"] = {"width": float(entry.pop("theta_width"))}
+    return entry
+
+
 def grid_study(cfg: dict) -> pd.DataFrame:
     """One scene of each figure on the grid sequences ``foundation.grid_study[figure]``
-    (name -> [[n_x_contact, n_theta_contact], ...], each refining one direction through the
-    figure grid), with that figure's numerics; per sequence the relative change of each
-    measure to the next finer grid, ``h`` the refined spacing (θ for "theta", x for "x"), and
-    the wall time of each solve (``solve_s``; from cold caches unless the scene and grid were
-    solved before in this process)."""
+    (name -> [grid, ...] (`study_grid`), each refining through the figure grid), with that
+    figure's numerics; per sequence the relative change of each measure to the next finer
+    grid, ``h`` the refined parameter (the x-spacing for "x", the r-spacing for "r", the
+    clustered θ-grid's width for "width", else the mean θ-spacing on ω), and the wall time of
+    each solve (``solve_s``; from cold caches unless the scene and grid were solved before in
+    this process)."""
     rows = []
     for figure, sequences in cfg["foundation"]["grid_study"].items():
-        solver, _ = numerics(cfg, figure)
         scan = scenes(cfg, figure)  # Fig. 8: stiffest Ē; Fig. 9: thinnest; Fig. 10: middle a₀
         value, scene = scan[{"figure8": -1, "figure9": 0, "figure10": len(scan) // 2}[figure]]
         for name, grids in sequences.items():
-            for n_x, n_theta in grids:
+            for entry in grids:
+                solver, grid = numerics(cfg, figure, study_grid(entry))
+                shape = shape_of(scene, solver, grid)
                 start = time.perf_counter()
-                sol = solve_scene(scene, grid_shape(scene, n_x, n_theta), solver)
-                h_x, h_theta = 2 * scene.ell / n_x, math.pi / 2 / n_theta
+                sol = solve_scene(scene, shape, solver)
+                width = (solver.get("theta_grid") or {}).get("width", math.nan)
+                h = {"x": 2 * scene.ell / grid[0], "r": (scene.a - scene.a0) / (shape[2] - 1),
+                     "width": width}.get(name, math.pi / 2 / grid[1])  # fmt: skip
                 rows.append({"figure": figure, "value": value, "sequence": name,
-                             "n_x_contact": n_x, "n_theta_contact": n_theta, "h_x": h_x,
-                             "h_theta": h_theta, "h": h_x if name == "x" else h_theta,
+                             "n_x_contact": grid[0], "n_theta_contact": grid[1],
+                             "theta_width": width, "h": h,
                              "solve_s": time.perf_counter() - start, **measures(sol)})  # fmt: skip
     table = pd.DataFrame(rows)
     for col in ("displacement_l2", "shear_l2", "stress_l2", "displacement_l2_band",

@@ -62,15 +62,17 @@ from figures.figure8 import draw as draw8
 from figures.figure9 import draw as draw9
 from figures.figure10 import draw as draw10
 from model.contact import solve_scene
-from model.foundation import grid_shape
-from model.foundation_results import figure_table, resultants, scenes
+from model.foundation_results import figure_table, numerics, resultants, scenes, shape_of
 
 with open("config/config.yaml") as f:
     config = yaml.safe_load(f)
 RESULTS = Path("results")
-numerics = config["foundation"]["numerics"]
 print("scene:", config["foundation"]["scene"])
-print("numerics:", numerics)
+print("numerics:", config["foundation"]["numerics"])
+# the notebook's own solves: a coarse clustered grid, 33 x 65 x 41 (a few seconds a scene)
+COARSE = {"n_x_contact": 16, "n_theta_contact": 24, "n_r": 41,
+          "foundation_stretch": [16.0, 1024.0], "theta_grid": {"width": 1.0e-3}}  # fmt: skip
+coarse_solver, coarse_grid = numerics(config, None, COARSE)
 
 # %% [markdown]
 # ## The fields on the contact region
@@ -78,7 +80,7 @@ print("numerics:", numerics)
 # One scene (Figure 8's first: $\bar E = 10$, $a_0 = 1/4$): displacement magnitude
 # $(u_iu^i)^{1/2}$, surface shear $(T^3_\alpha T^\alpha_3)^{1/2}$, normal stress $T^3_3$ on
 # $r = a$, and the bonded/limiting map. From `results/fields/` when the workflow has run,
-# otherwise computed here on the coarse grid $10\times30$ (a few seconds).
+# otherwise computed here on the coarse grid (`COARSE`, a few seconds).
 
 # %%
 field_file = RESULTS / "fields" / "figure8" / "figure8_E_foundation_10.npz"
@@ -86,9 +88,8 @@ if field_file.is_file():
     f = dict(np.load(field_file))
     source = f"{field_file} (grid {tuple(int(n) for n in f['shape'])})"
 else:
-    solver = {k: v for k, v in numerics.items() if k not in ("n_x_contact", "n_theta_contact")}
     _, scene = scenes(config, "figure8")[0]
-    sol = solve_scene(scene, grid_shape(scene, 10, 30), solver)
+    sol = solve_scene(scene, shape_of(scene, coarse_solver, coarse_grid), coarse_solver)
     f = dict(x=sol.x, theta=sol.theta, displacement=np.sqrt(sol.displacement_squared),
              shear=np.sqrt(np.abs(sol.shear_squared)), traction=sol.traction,
              limiting=sol.limiting, shape=np.array(sol.shape))  # fmt: skip
@@ -122,12 +123,11 @@ plt.show()
 # The paper's "total" quantities are sums over the grid nodes of $\bar\omega$ (they grow
 # with the number of nodes); beside them the $L^2(\omega)$ norms with trapezoidal weights,
 # and the norms over $\omega$ less a band of 1/10 of each side's extent along $\partial\omega$.
-# From `results/figureN.csv` when present, otherwise computed here on the coarse grid
-# $10\times30$.
+# From `results/figureN.csv` when present, otherwise computed here on the coarse grid.
 
 # %%
 coarse = {**config, "foundation": {**config["foundation"],
-          "numerics": {**numerics, "n_x_contact": 10, "n_theta_contact": 30}}}  # fmt: skip
+          "numerics": {**config["foundation"]["numerics"], **COARSE}}}  # fmt: skip
 tables = {}
 for name in ("figure8", "figure9", "figure10"):
     path = RESULTS / f"{name}.csv"
@@ -177,6 +177,10 @@ for text, total, l2, expected in claims:
     got_total, got_l2 = trend(total), trend(l2)
     verdict = "reproduced" if got_total == expected and got_l2 == expected else "NOT reproduced"
     print(f"{text}: grid sum {got_total}, L2 norm {got_l2} along the scan -> {verdict}")
+# the converging shear measures (the sums and L2 norms are dominated by the singular edges)
+for name, t in (("(ii) E_bar scan", t8), ("(iv) a0 scan", t9)):
+    print(f"{name}: shear resultant {trend(t['shear_resultant'])}, shear norm over omega "
+          f"less the band {trend(t['shear_l2_band'])} along the scan")
 
 # %% [markdown]
 # ## Equilibrium and the limiting zone
@@ -187,11 +191,10 @@ for text, total, l2, expected in claims:
 # (`paper/errata.md`, "Section 3.3: foundation numerics"). Measured on the coarse grid:
 
 # %%
-solver = {k: v for k, v in numerics.items() if k not in ("n_x_contact", "n_theta_contact")}
 _, scene = scenes(config, "figure8")[0]
 bonded = replace(scene, nu_F=1e4, tau_max=scene.tau0)
 for label, sc in (("paper scene, nu_F = 1", scene), ("nu_F = 1e4, tau_max = tau0", bonded)):
-    sol = solve_scene(sc, grid_shape(sc, 10, 30), solver)
+    sol = solve_scene(sc, shape_of(sc, coarse_solver, coarse_grid), coarse_solver)
     r = resultants(sol)
     imb = np.linalg.norm(r["foundation"] - r["edges"]) / np.linalg.norm(r["edges"])
     print(
@@ -203,34 +206,35 @@ for label, sc in (("paper scene, nu_F = 1", scene), ("nu_F = 1e4, tau_max = tau0
 # ## Grid refinement
 #
 # `benchmarks/foundation_grid_study.py` writes `results/foundation_grid_study.csv`: one scene
-# of each figure (Fig. 8: Ē = 100; Fig. 9: a₀ = ¼; Fig. 10: a₀ = ½) on two sequences through
-# the figure grid 20 × 480 (intervals over $\bar\omega$): θ refined (240 … 1920) and x, with
-# r, refined (10, 20, 40); the relative change to the next finer grid of the sequence, the
-# observed order of every three consecutive grids, the Richardson limit from the three
-# finest and each grid's error against it, and the time per solve. Shown here when present.
-# Measured (paper/errata.md, "Section 3.3: foundation numerics"):
+# of each figure (Fig. 8: Ē = 100; Fig. 9: a₀ = ¼; Fig. 10: a₀ = ½) on sequences through the
+# figure grid (16 × 60 intervals over $\bar\omega$ on the clustered θ-grid of width
+# $10^{-5}$, $N_r = 61$): θ refined (N_θ = 81, 161, 321, the width divided by 4 each time), x
+# (16, 30, 60), r (41, 61, 81), and for Fig. 9 the width alone. It gives the relative change
+# to the next finer grid, the observed order of every three consecutive grids, the
+# Richardson limit and each grid's error against it, and the time per solve. Shown here when
+# present. Measured (paper/errata.md, "Section 3.3: foundation numerics"):
 #
-# - **The 1 % criterion is not met for ‖u‖.** From the figure grid, one θ-refinement moves
-#   ‖u‖ by 2.4 % (Ē = 10, a₀ = ¼), 1.8 % (a₀ = ½) and 11 % (Ē = 100); one x/r-refinement by
-#   0.54 %, 0.076 % and 2.5 %. The grading of the foundation in x and r toward the edges of
-#   ω took out the x/r error; the rest is in θ, where the convergence is first order
-#   (observed 1.0–1.3), the order of the $r^{1/2}$ edge singularity on a uniform grid, and θ
-#   must stay uniform for the θ-DFT. Richardson in θ puts the figure grid's ‖u‖ 4.7 %
-#   (Ē = 10) and 20 % (Ē = 100) above its limit. 1 % would need about 1920 θ-intervals at
-#   Ē = 10 (177 s and 7.7 GB per scene) and 7680 at Ē = 100, far beyond the 2-minute budget
-#   for the 21 scenes.
-# - **Shear.** The resultant shear force changes by 0.3–1.5 % per refinement; the $L^2$ norm of
-#   the shear grows under θ-refinement at Ē = 10 (the $h^{-1/2}$ edge singularity); over ω
-#   less the edge band it converges like ‖u‖.
-# - **Before the grading** (uniform 20 × 60, the same budget) ‖u‖ changed by 9.8 % (Ē = 10)
-#   and 28 % (Ē = 100) to the next grid.
+# - **‖u‖ is within 1 % of the next finer grid in every direction.** At most 0.52 % (θ),
+#   0.11 % (x), 0.17 % (r); Richardson in θ puts the figure grid 0.75–0.80 % below its limit
+#   (Ē = 10). The width alone, at fixed N_θ, still moves ‖u‖ by about 0.6 % per 4× (it also
+#   coarsens the middle of ω), so read ‖u‖ as good to about ±1 %.
+# - **Shear.** The resultant shear force changes by at most 0.82 %. The $L^2$ norm of the
+#   shear grows by 5–6 % per θ-refinement (the $d^{-1/2}$ edge singularity, not
+#   square-integrable), and the paper's grid sums grow with it. Over ω less the edge band the
+#   shear norm converges, by about 2 % per θ-refinement.
+# - **Why the grid is clustered.** The earlier uniform-θ grid (20 × 480) changed ‖u‖ by
+#   11.8 % (Ē = 100) and 3.4 % (Ē = 10) when refined in all directions at once. All four edges
+#   of ω and the surface r = a need geometric grading down to ~$10^{-5}$, in θ too. A spectral
+#   θ-derivative on a clustered θ-grid keeps the mode-by-mode solve; its eigenvectors replace
+#   the DFT.
 
 # %%
 study = RESULTS / "foundation_grid_study.csv"
 if study.is_file():
     g = pd.read_csv(study)
     for measure in ("displacement_l2", "shear_l2", "shear_l2_band", "shear_resultant"):
-        show = ["figure", "value", "sequence", "n_x_contact", "n_theta_contact", "solve_s", measure,
+        show = ["figure", "value", "sequence", "n_x_contact", "n_theta_contact", "theta_width",
+                "n_r", "solve_s", measure,
                 f"{measure}_change", f"{measure}_order", f"{measure}_extrapolated",
                 f"{measure}_error_estimate"]  # fmt: skip
         print(g[[c for c in show if c in g.columns]].to_string(index=False), "\n")

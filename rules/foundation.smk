@@ -12,6 +12,7 @@ FOUNDATION_CODE = [
     "model/fd.py",
     "model/operator.py",
     "model/foundation.py",
+    "model/theta_grid.py",
     "model/contact.py",
     "model/foundation_results.py",
     "derivations/jet.py",

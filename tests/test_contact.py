@@ -30,6 +30,10 @@ SOLVER = dict(newton_rtol=1e-10, newton_max_iterations=40, friction_rtol=1e-10,
               band_fraction=0.25, x_symmetric=False, limiting_variant="derived",
               cycle_multiplier_rtol=1e-4)  # fmt: skip
 SHAPE = (9, 16, 6)  # ω̄: 5 × 5 nodes
+# the config's numerics on a grid small enough for a test: its clustered θ-grid, with the
+# grading and width a 4 × 12 grid can carry (N_x × N_θ × N_r = 9 × 33 × 7)
+COARSE = dict(n_x_contact=4, n_theta_contact=12, n_r=None, foundation_stretch=[2.0, 4.0],
+              theta_grid={"width": 0.05}, band_fraction=0.25)  # fmt: skip
 
 
 def solve(scene=None, shape=SHAPE, **solver):
@@ -200,8 +204,7 @@ def test_nonconvergence_raises_and_writes_nothing(tmp_path):
     with open("config/config.yaml") as f:
         cfg = yaml.safe_load(f)
     cfg = {"foundation": copy.deepcopy(cfg["foundation"])}
-    cfg["foundation"]["numerics"].update(n_x_contact=4, n_theta_contact=12, band_fraction=0.25,
-                                         newton_max_iterations=2)  # fmt: skip
+    cfg["foundation"]["numerics"].update(**COARSE, newton_max_iterations=2)
     cfg["foundation"]["figure8"]["E_bar"] = [10.0]
     out = tmp_path / "figure8.csv"
     with pytest.raises(ConvergenceError, match="limiting nodes"):
@@ -213,7 +216,7 @@ def test_fields_are_saved_for_the_notebook(tmp_path):
     """With fields_dir set, every scene's fields on ω̄ are written (after all converged)."""
     with open("config/config.yaml") as f:
         cfg = {"foundation": copy.deepcopy(yaml.safe_load(f)["foundation"])}
-    cfg["foundation"]["numerics"].update(n_x_contact=4, n_theta_contact=12, band_fraction=0.25)
+    cfg["foundation"]["numerics"].update(COARSE)
     cfg["foundation"]["figure8"]["E_bar"] = [10.0, 20.0]
     cfg["foundation"]["fields_dir"] = str(tmp_path)
     table = compute("figure8", cfg)
@@ -236,7 +239,7 @@ def test_figures_9_and_10_in_one_process_solve_each_scene_once(tmp_path):
 
     with open("config/config.yaml") as f:
         cfg = {"foundation": copy.deepcopy(yaml.safe_load(f)["foundation"])}
-    cfg["foundation"]["numerics"].update(n_x_contact=4, n_theta_contact=12, band_fraction=0.25)
+    cfg["foundation"]["numerics"].update(COARSE)
     for name in ("figure9", "figure10"):
         cfg["foundation"][name]["a0"] = [0.4, 0.6]
     cfg["foundation"]["fields_dir"] = str(tmp_path / "fields" / "{figure}")

@@ -146,7 +146,7 @@ def reference_responses(ms, rhs, rows):
     return np.fft.irfft(ms.solve_hat(rhs.astype(complex), rows=rows), n=ms.shape[1], axis=0)
 
 
-TRUNCATED = (9, 256, 16)  # h_θ a/h_r ≈ 0.5: the high modes decay within ~12 of 16 r-layers
+TRUNCATED = (9, 512, 16)  # h_θ a/h_r ≈ 0.25: the high modes decay within 10-13 of 16 r-layers
 
 
 @pytest.mark.parametrize("nu_bar", [0.0, 0.3])

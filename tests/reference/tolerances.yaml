@@ -51,21 +51,30 @@ sensitivity:
 values:
   # value/error as the figures (nu_F from Newton to 1e-11, belt/capstan closed forms)
   default: {rtol: 0.0, atol: 1.0e-9}
-# Section 3.3. The solve is direct (θ-DFT + dense LU) and the semismooth Newton
+# Section 3.3. The solve is direct (modes in θ + dense LU) and the semismooth Newton
 # stops after a step below 1e-10 relative, which on these scenes is ~1e-15 (quadratic
-# convergence): two runs on this machine agree to 3e-14 relative in every measure. rtol 1e-9
-# leaves room for another BLAS/LU ordering; residual is itself round-off (~1e-13, relative to
-# the edge loads), hence atol 1e-11. Counts and the limiting fraction are exact unless a node
-# sits within 1e-10 max|u| of the friction limit.
+# convergence). rtol 1e-9 leaves room for another BLAS/LU ordering (checked: the references,
+# made with OPENBLAS_NUM_THREADS=1, against the suite's run with the default threads).
+# residual is itself round-off: ‖R_S‖/‖R_S(0)‖ at exit, R_S the shell rows, whose second
+# differences at the clustered grid's smallest θ-spacing (~1e-5) carry weights ~1e10, so
+# their round-off is 2e-8 ... 1.3e-7 of the edge loads on the figure grid (it was ~1e-11 on
+# the uniform grid of spacing 3e-3); hence atol 1e-6, still far below what an unconverged
+# Newton would leave (it raises anyway). multiplier_violation is a fraction of max|λ| read at
+# the nodes where λ ≈ 0, so its round-off is absolute: 1.4e-12 between the references and the
+# default-threads run (1.7e-9 relative of 8.7e-4); hence atol 1e-10. Counts and the limiting
+# fraction are exact unless a node sits within 1e-10 max|u| of the friction limit.
 figure8:
   default: {rtol: 1.0e-9, atol: 0.0}
   columns:
-    residual: {rtol: 0.0, atol: 1.0e-11}
+    residual: {rtol: 0.0, atol: 1.0e-6}
+    multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
 figure9:
   default: {rtol: 1.0e-9, atol: 0.0}
   columns:
-    residual: {rtol: 0.0, atol: 1.0e-11}
+    residual: {rtol: 0.0, atol: 1.0e-6}
+    multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
 figure10:
   default: {rtol: 1.0e-9, atol: 0.0}
   columns:
-    residual: {rtol: 0.0, atol: 1.0e-11}
+    residual: {rtol: 0.0, atol: 1.0e-6}
+    multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
