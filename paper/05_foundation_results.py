@@ -69,10 +69,8 @@ with open("config/config.yaml") as f:
 RESULTS = Path("results")
 print("scene:", config["foundation"]["scene"])
 print("numerics:", config["foundation"]["numerics"])
-# the notebook's own solves: a coarse clustered grid, 33 x 65 x 41 (a few seconds a scene)
-COARSE = {"n_x_contact": 16, "n_theta_contact": 24, "n_r": 41,
-          "foundation_stretch": [16.0, 1024.0], "theta_grid": {"width": 1.0e-3}}  # fmt: skip
-coarse_solver, coarse_grid = numerics(config, None, COARSE)
+# the notebook's own solves: on the figure grid (about 2 s a scene)
+solver, grid = numerics(config)
 
 # %% [markdown]
 # ## The fields on the contact region
@@ -80,7 +78,7 @@ coarse_solver, coarse_grid = numerics(config, None, COARSE)
 # One scene (Figure 8's first: $\bar E = 10$, $a_0 = 1/4$): displacement magnitude
 # $(u_iu^i)^{1/2}$, surface shear $(T^3_\alpha T^\alpha_3)^{1/2}$, normal stress $T^3_3$ on
 # $r = a$, and the bonded/limiting map. From `results/fields/` when the workflow has run,
-# otherwise computed here on the coarse grid (`COARSE`, a few seconds).
+# otherwise computed here on the figure grid (a few seconds).
 
 # %%
 field_file = RESULTS / "fields" / "figure8" / "figure8_E_foundation_10.npz"
@@ -89,7 +87,7 @@ if field_file.is_file():
     source = f"{field_file} (grid {tuple(int(n) for n in f['shape'])})"
 else:
     _, scene = scenes(config, "figure8")[0]
-    sol = solve_scene(scene, shape_of(scene, coarse_solver, coarse_grid), coarse_solver)
+    sol = solve_scene(scene, shape_of(scene, solver, grid), solver)
     f = dict(x=sol.x, theta=sol.theta, displacement=np.sqrt(sol.displacement_squared),
              shear=np.sqrt(np.abs(sol.shear_squared)), traction=sol.traction,
              limiting=sol.limiting, shape=np.array(sol.shape))  # fmt: skip
@@ -123,17 +121,16 @@ plt.show()
 # The paper's "total" quantities are sums over the grid nodes of $\bar\omega$ (they grow
 # with the number of nodes); beside them the $L^2(\omega)$ norms with trapezoidal weights,
 # and the norms over $\omega$ less a band of 1/10 of each side's extent along $\partial\omega$.
-# From `results/figureN.csv` when present, otherwise computed here on the coarse grid.
+# From `results/figureN.csv` when present, otherwise computed here (the 21 scenes on the
+# figure grid, about a minute).
 
 # %%
-coarse = {**config, "foundation": {**config["foundation"],
-          "numerics": {**config["foundation"]["numerics"], **COARSE}}}  # fmt: skip
 tables = {}
 for name in ("figure8", "figure9", "figure10"):
     path = RESULTS / f"{name}.csv"
-    tables[name] = pd.read_csv(path) if path.is_file() else figure_table(coarse, name)
-    grid = tables[name][["n_x", "n_theta", "n_r"]].iloc[0].tolist()
-    print(f"{name}: {'results' if path.is_file() else 'coarse grid, computed here'}, grid {grid}")
+    tables[name] = pd.read_csv(path) if path.is_file() else figure_table(config, name)
+    nodes = tables[name][["n_x", "n_theta", "n_r"]].iloc[0].tolist()
+    print(f"{name}: {'results' if path.is_file() else 'computed here'}, grid {nodes}")
 for name, draw in (("figure8", draw8), ("figure9", draw9), ("figure10", draw10)):
     draw(tables[name])
     plt.show()
@@ -188,13 +185,13 @@ for name, t in (("(ii) E_bar scan", t8), ("(iv) a0 scan", t9)):
 # For a bonded shell the edge forces $2\ell h(0,\tau_{\max},-\tau_0)$ must all pass to the
 # foundation; in limiting equilibrium the limiting rows balance the shell against the
 # constraint's reaction instead, and part of the load never reaches the foundation
-# (`paper/errata.md`, "Section 3.3: foundation numerics"). Measured on the coarse grid:
+# (`paper/errata.md`, "Section 3.3: foundation numerics"). Measured on the figure grid:
 
 # %%
 _, scene = scenes(config, "figure8")[0]
 bonded = replace(scene, nu_F=1e4, tau_max=scene.tau0)
 for label, sc in (("paper scene, nu_F = 1", scene), ("nu_F = 1e4, tau_max = tau0", bonded)):
-    sol = solve_scene(sc, shape_of(sc, coarse_solver, coarse_grid), coarse_solver)
+    sol = solve_scene(sc, shape_of(sc, solver, grid), solver)
     r = resultants(sol)
     imb = np.linalg.norm(r["foundation"] - r["edges"]) / np.linalg.norm(r["edges"])
     print(
