@@ -66,7 +66,7 @@ from model.foundation import (
     module_params,
 )
 from model.operator import DiscreteOperator
-from model.theta_grid import ThetaGrid
+from model.theta_grid import ThetaGrid, omega_intervals
 
 
 class ConvergenceError(RuntimeError):
@@ -271,8 +271,6 @@ class ContactSolver:
         self.stretch = tuple(float(v) for v in solver_cfg.get("foundation_stretch", (1.0, 1.0)))
         self.theta_key = theta_key(solver_cfg, self.shape)
         self.theta = ThetaGrid.clustered(*self.theta_key) if self.theta_key else None
-        if self.theta is not None:
-            grading = (grading[0], 0.0)  # the shell takes every node of the clustered grid
         self.grid = ContactGrid(scene, self.shape, grading, solver_cfg.get("shell_max_spacing", 1),
                                 self.stretch, self.theta)  # fmt: skip
         g = self.grid
@@ -622,13 +620,12 @@ def spectral_responses(scene: Scene, shape: tuple, sources: tuple, stretch, thet
 
 def theta_key(solver_cfg: dict, shape) -> tuple | None:
     """(N_θ, n_ω, width) of the clustered θ-grid of ``solver_cfg["theta_grid"]`` (None: the
-    uniform grid): N_θ = shape[1], n_ω = ⌊3(N_θ − 1)/8⌋ intervals across ω (3/8 of the nodes
-    on a quarter of the circle)."""
+    uniform grid): N_θ = shape[1] and its n_ω (`model.theta_grid.omega_intervals`)."""
     spec = solver_cfg.get("theta_grid")
     if not spec:
         return None
     n_theta = int(shape[1])
-    return n_theta, 3 * (n_theta - 1) // 8, float(dict(spec)["width"])
+    return n_theta, omega_intervals(n_theta), float(dict(spec)["width"])
 
 
 @functools.lru_cache(maxsize=64)

@@ -42,6 +42,7 @@ import scipy.sparse.linalg as spla
 
 from model.fd import Grid, geometric_nodes
 from model.operator import DiscreteOperator, System
+from model.theta_grid import clustered_size
 from model.validation import ParameterError, require_in_open_interval, require_positive
 
 X, THETA, R = 0, 1, 2  # coordinate directions of the grid (x¹, x², x³) = (x, θ, r)
@@ -104,17 +105,14 @@ def grid_shape(scene: Scene, n_x_contact: int, n_theta_contact: int, clustered: 
                n_r: int | None = None) -> tuple[int, int, int]:  # fmt: skip
     """(N_x, N_θ, N_r) with ``n_x_contact`` intervals across [−ℓ, ℓ] and ``n_theta_contact``
     across [−π/2, 0] (so that ±ℓ, −π/2 and 0 are nodes): N_θ = 4 n_θ on the uniform θ-grid,
-    N_θ = 8n_θ/3 + 1 on the ``clustered`` one (`model.theta_grid`; 3/8 of the nodes on ω);
+    N_θ = 8n_θ/3 + 1 on the ``clustered`` one (`model.theta_grid.clustered_size`);
     ``n_r`` r-nodes, by default an r-spacing as close as possible to the x-spacing."""
     ratio = scene.L / scene.ell
     if abs(n_x_contact * ratio - round(n_x_contact * ratio)) > 1e-9:
         raise ParameterError(
             f"n_x_contact * L/ell = {n_x_contact * ratio} must be an integer (±ell on nodes)"
         )
-    if clustered and n_theta_contact % 3:
-        raise ParameterError(f"n_theta_contact = {n_theta_contact}: the clustered θ-grid "
-                             "needs a multiple of 3 (N_θ = 8 n/3 + 1)")  # fmt: skip
-    n_theta = 8 * int(n_theta_contact) // 3 + 1 if clustered else 4 * int(n_theta_contact)
+    n_theta = clustered_size(n_theta_contact) if clustered else 4 * int(n_theta_contact)
     if n_r is None:
         n_r = round((scene.a - scene.a0) * n_x_contact / (2 * scene.ell)) + 1
     return round(n_x_contact * ratio) + 1, n_theta, max(4, int(n_r))

@@ -19,8 +19,8 @@ diagonalises both. W^{1/2} S W^{1/2} is skew-symmetric, so D₁ = V diag(iκ) V�
 V = W^{1/2} Q, V⁻¹ = Q^H W^{−1/2}, Q unitary (eigenvectors of the Hermitian matrix
 i W^{1/2} S W^{1/2}), and cond(V) = (max W / min W)^{1/2}. The eigenvalues come in pairs
 ±κ with conjugate eigenvectors, so for real data only κ ≥ 0 is kept
-(`ThetaGrid.modes`). On a uniform grid (A = 0) D₁ is the Fourier derivative and κ are the
-integers.
+(`ThetaGrid.modes`). On a uniform grid (dξ/dθ = 1) D₁ is the Fourier derivative and κ are
+the integers.
 """
 
 from __future__ import annotations
@@ -36,6 +36,20 @@ import scipy.special as sp
 from model.validation import ParameterError
 
 EDGES = (-math.pi / 2, 0.0)  # the θ-edges of ω
+
+
+def clustered_size(n_omega: int) -> int:
+    """N_θ of the clustered grid with ``n_omega`` intervals across ω̄ (a multiple of 3): 3/8 of
+    the nodes on ω̄, N_θ = 8 n_ω/3 + 1 (odd)."""
+    if n_omega % 3:
+        raise ParameterError(f"n_omega = {n_omega}: the clustered θ-grid needs a multiple of 3 "
+                             "(N_θ = 8 n_ω/3 + 1)")  # fmt: skip
+    return 8 * int(n_omega) // 3 + 1
+
+
+def omega_intervals(n_theta: int) -> int:
+    """n_ω of `clustered_size` for ``n_theta`` nodes (its inverse)."""
+    return 3 * (int(n_theta) - 1) // 8
 
 
 def _edge_mass(t, k):
@@ -93,13 +107,6 @@ class ThetaGrid:
         rho = 1 + A * sum(1 / np.sqrt(1 + k * np.sin((nodes - e) / 2) ** 2) for e in EDGES)
         order = np.argsort(nodes)
         return cls(nodes[order], (2 * math.pi * rho / total)[order])
-
-    @classmethod
-    def uniform(cls, n_theta: int) -> ThetaGrid:
-        """``n_theta`` (odd) equally spaced nodes from −π (the Fourier grid)."""
-        if n_theta % 2 == 0:
-            raise ParameterError(f"n_theta = {n_theta}: the spectral θ-grid needs an odd N")
-        return cls(-math.pi + 2 * math.pi * np.arange(n_theta) / n_theta, np.ones(n_theta))
 
     @property
     def size(self) -> int:

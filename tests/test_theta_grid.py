@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from model.theta_grid import ThetaGrid
+from model.theta_grid import ThetaGrid, clustered_size, omega_intervals
 from model.validation import ParameterError
 
 
@@ -42,8 +42,16 @@ def test_derivative_is_spectral_on_smooth_periodic_functions():
     assert errors[2] < 1e-9 and errors[1] < 1e-3 * errors[0]
 
 
+def test_clustered_size_and_omega_intervals_are_inverse():
+    for n_omega in (3, 24, 60, 120):
+        assert omega_intervals(clustered_size(n_omega)) == n_omega
+    with pytest.raises(ParameterError):
+        clustered_size(50)
+
+
 def test_uniform_grid_modes_are_the_integers():
-    g = ThetaGrid.uniform(9)
+    n = 9
+    g = ThetaGrid(-math.pi + 2 * math.pi * np.arange(n) / n, np.ones(n))
     kappa, _, _ = g.modes()
     assert np.allclose(kappa, np.arange(5), atol=1e-12)
 
