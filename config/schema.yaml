@@ -181,7 +181,8 @@ properties:
         required: [tau0, tau_max, c, l, r0, g, E, nu, V, rho]
         properties:
           tau0: {$ref: "#/$defs/positive", description: "traction on x2 = -pi/2"}
-          tau_max: {$ref: "#/$defs/positive", description: "traction on x2 = 0 (> tau0)"}
+          tau_max: {$ref: "#/$defs/positive", description: "traction on the pulled edge x2 = -pi/2 + arc (> tau0)"}
+          arc: {type: number, exclusiveMinimum: 0, maximum: 3.141592653589793, description: "arc of contact in radians (default pi/2: x2 in (-pi/2, 0))"}
           c: {type: number, description: "curvature parameter (< r0)"}
           l: {$ref: "#/$defs/positive", description: "width of the contact region"}
           r0: {$ref: "#/$defs/positive", description: "radius at the edges"}

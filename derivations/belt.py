@@ -15,13 +15,16 @@ linear first-order belt equation
 
     dT/dθ = ν_F (T + ϱ g r0 cos θ − ϱ V²) − ϱ g r0 sin θ,   T(−π/2) = τ0,
 
-and ν_F is fixed by T(0) = τ_max. For ϱ = 0 it is the capstan equation (1) with θ = π/2.
+and ν_F is fixed by T(−π/2 + θ) = τ_max over the arc of contact θ ∈ (0, π]: the strip leaves
+the hanging side vertically at x² = −π/2 and the pulled side at x² = −π/2 + θ (the paper's
+Section 2.3 takes θ = π/2, the pulled end horizontal; the rig of Table 1 has θ = 127π/360).
+For ϱ = 0 it is the capstan equation (1), ν_F = ln(τ_max/τ0)/θ.
 
-`closed_forms` generates ``model/generated/belt.py`` (T(θ) and T(0; ν_F)), which the solver
-root-finds on without SymPy. `reduction_of_membrane` checks that this is the x²-equation of
-the 2-D membrane model at c = 0 for a displacement u = (0, u²(x²)), with T = (Λ + 2μ) ∂₂u²
-the physical tension τ^2_2 (the reduction assumes τ^11 plays no part: the lateral zero-Robin
-condition τ^11 = Λ ∂₂u² = 0 holds only for Λ = 0, i.e. Poisson's ratio ν = 0).
+`closed_forms` generates ``model/generated/belt.py`` (T(x²) and f_n(x²)); the solver
+root-finds on T(−π/2 + θ; ν_F) without SymPy. `reduction_of_membrane` checks that this is
+the x²-equation of the 2-D membrane model at c = 0 for a displacement u = (0, u²(x²)), with
+T = (Λ + 2μ) ∂₂u² the physical tension τ^2_2 (the reduction assumes τ^11 plays no part: the
+lateral zero-Robin condition τ^11 = Λ ∂₂u² = 0 holds only for Λ = 0, i.e. Poisson's ratio ν = 0).
 """
 
 from __future__ import annotations
@@ -32,7 +35,8 @@ import sympy as sp
 
 from derivations.codegen import Function, FunctionSet
 
-theta = sp.Symbol("x2", real=True)  # the angle x², in (−π/2, 0)
+theta = sp.Symbol("x2", real=True)  # the angle x², in (−π/2, −π/2 + arc)
+arc = sp.Symbol("arc", positive=True)  # the arc of contact θ
 r0, rho, g, V, nu_F, tau0, tau_max = sp.symbols("r0 rho g V nu_F tau0 tau_max", real=True)
 f_n, f_t = sp.symbols("f_n f_t", real=True)
 T = sp.Function("T")
@@ -81,14 +85,16 @@ def belt_tension() -> sp.Expr:
 
 
 @cache
-def end_tension() -> sp.Expr:
-    """T(0; ν_F): the tension the belt equation gives at x² = 0 (to be set equal to τ_max)."""
-    return sp.simplify(belt_tension().subs(theta, 0))
+def end_tension(contact=arc) -> sp.Expr:
+    """T(−π/2 + θ; ν_F): the tension the belt equation gives where the strip leaves the arc
+    of contact θ (``contact``; to be set equal to τ_max). The solver evaluates the generated
+    ``tension`` at x² = −π/2 + θ, which at θ = π/2 is x² = 0 exactly in floating point."""
+    return sp.simplify(belt_tension().subs(theta, -sp.pi / 2 + contact))
 
 
-def capstan_limit() -> sp.Expr:
-    """ν_F solving T(0) = τ_max at ϱ = 0: the capstan value ln(τ_max/τ0)/(π/2)."""
-    sols = sp.solve(sp.Eq(end_tension().subs(rho, 0), tau_max), nu_F)
+def capstan_limit(contact=arc) -> sp.Expr:
+    """ν_F solving T(−π/2 + θ) = τ_max at ϱ = 0: the capstan value ln(τ_max/τ0)/θ."""
+    sols = sp.solve(sp.Eq(end_tension(contact).subs(rho, 0), tau_max), nu_F)
     if len(sols) != 1:
         raise ValueError(f"expected one capstan solution, got {sols}")
     return sp.simplify(sols[0])
@@ -96,17 +102,14 @@ def capstan_limit() -> sp.Expr:
 
 @cache
 def closed_forms() -> FunctionSet:
-    """``tension(x2, nu_F, tau0, r0, rho, g, V)`` = T(θ), ``end_tension(nu_F, tau0, r0,
-    rho, g, V)`` = T(0; ν_F) and ``normal_reaction(x2, ...)`` = f_n(θ), for
-    ``model/generated/belt.py``."""
+    """``tension(x2, nu_F, tau0, r0, rho, g, V)`` = T(x²) and ``normal_reaction(x2, ...)`` =
+    f_n(x²), for ``model/generated/belt.py``."""
     args = (nu_F, tau0, r0, rho, g, V)
     return FunctionSet(
         name="belt",
         functions=(
             Function("tension", (theta, *args), (belt_tension(),),
                      "T(θ) of the belt equation with T(−π/2) = τ0 (Section 2, c = 0)."),
-            Function("end_tension", args, (end_tension(),),
-                     "T(0; ν_F): set equal to τ_max to find ν_F."),
             Function("normal_reaction", (theta, *args),
                      (sp.simplify(normal_reaction().subs(T(theta), belt_tension())),),
                      "f_n(θ) = T/r0 + ϱ g cos θ − ϱ V²/r0: positive while the strip presses "

@@ -1,6 +1,7 @@
 """Section 2 (Eqs. 2–10): a dynamic membrane on a static rigid surface of revolution, in SymPy.
 
-Surface σ = (x¹, φ sin x², φ cos x²), x¹ ∈ (0, l), x² ∈ (−π/2, 0), φ = r₀ − 16c(x¹/l − ½)⁴,
+Surface σ = (x¹, φ sin x², φ cos x²), x¹ ∈ (0, l), x² ∈ (−π/2, −π/2 + θ) for the arc of contact
+θ (the paper's π/2), φ = r₀ − 16c(x¹/l − ½)⁴,
 ψ₁ = (1 + φ'²)^{1/2}, ψ₂ = φ, a_αβ = diag(ψ₁², ψ₂²), outward unit normal N (`surface.py`).
 Unknowns: the residual displacement u^α(x¹, x²) (contravariant). Steady motion: ∂_tt u = 0,
 ∂_t u = v = (0, V/ψ₂).
@@ -29,16 +30,19 @@ Lambda, mu, rho, g, V, nu_F, tau0, tau_max, eps = sp.symbols(
     "Lambda mu rho g V nu_F tau0 tau_max eps"
 )  # Λ, μ: the plane-stress moduli of `derivations.elasticity`
 PHI = sp.Function("phi")(x1)
+arc = sp.Symbol("arc", positive=True)  # the arc of contact θ ∈ (0, π]
 
-# Edges of ω = (0, l) × (−π/2, 0): (k of the edge x^k = const, outward sign, applied normal
-# traction). ∂ω_f = {0, l} × (−π/2, 0) is represented by x¹ = l: on x¹ = 0 the normal
+# Edges of ω = (0, l) × (−π/2, −π/2 + θ): (k of the edge x^k = const, outward sign, applied
+# normal traction). ∂ω_f = {0, l} × (−π/2, −π/2 + θ) is represented by x¹ = l: on x¹ = 0 the normal
 # component is the same and the shear component changes sign, so the residuals are equivalent.
 EDGES = {
     "T0": (1, -1, tau0),  # ∂ω_T0 = [0, l] × {−π/2}
-    "Tmax": (1, 1, tau_max),  # ∂ω_Tmax = [0, l] × {0}
+    "Tmax": (1, 1, tau_max),  # ∂ω_Tmax = [0, l] × {−π/2 + θ}
     "free": (0, 1, 0),  # ∂ω_f
 }
-EDGE_X2 = {"T0": -sp.pi / 2, "Tmax": sp.Integer(0)}
+# the equations hold pointwise and do not depend on θ; only the domain and the edge terms of
+# compatibility (5) do (and those not for the rotation w = ∂₂, whose w² = 1 on both edges)
+EDGE_X2 = {"T0": -sp.pi / 2, "Tmax": -sp.pi / 2 + arc}
 ROTATION = (sp.Integer(0), sp.Integer(1))  # w^α of the rotation about the axis
 # the residual keys: the tangential equations (2), and per edge (normal − τ, shear)
 EQUATION_NAMES = {"interior": ("tangential_1", "tangential_2"),

@@ -268,7 +268,7 @@ base = {
     belt.tau0: 1,
     belt.tau_max: sp.Rational(3, 2),
 }
-end_residual = belt.end_tension().subs(base) - base[belt.tau_max]
+end_residual = belt.end_tension(sp.pi / 2).subs(base) - base[belt.tau_max]
 nu_derived = sp.nsolve(end_residual, belt.nu_F, 0.2)
 print(
     f"baseline nu_F, derived balance (belt, closed-form T, sympy.nsolve; residual "
@@ -276,7 +276,8 @@ print(
     " (paper: 0.195)"
 )
 print(f"with the printed sqrt(2): {float(nu_derived / sp.sqrt(2)):.4f}")
-print(f"capstan limit rho -> 0: {float(belt.capstan_limit().subs(base)):.4f} (paper: 0.258)")
+capstan_quarter = belt.capstan_limit(sp.pi / 2).subs(base)
+print(f"capstan limit rho -> 0: {float(capstan_quarter):.4f} (paper: 0.258)")
 
 # %% [markdown]
 # For $c \neq 0$ the edge and body terms of (10) and of the derived balance differ too; they

@@ -16,7 +16,7 @@ BASE = dict(tau0=1.0, r0=1.0, rho=0.01, g=9.81, V=0.01)
 
 def test_capstan_limit_is_symbolic_capstan():
     capstan = sp.log(dbelt.tau_max / dbelt.tau0) / (sp.pi / 2)
-    assert sp.simplify(dbelt.capstan_limit() - capstan) == 0
+    assert sp.simplify(dbelt.capstan_limit(sp.pi / 2) - capstan) == 0
 
 
 def test_rho_zero_gives_capstan_exactly():

@@ -22,7 +22,7 @@ from model.membrane.scene import Scene
 from model.membrane.solver import Solution
 
 log = logging.getLogger(__name__)
-BELT_NODES = 721  # the θ-samples of the belt's closed forms on [−π/2, 0] (1/8° apart)
+BELT_NODES = 721  # the samples of the belt's closed forms on [−π/2, −π/2 + θ] (θ/720 apart)
 
 
 def check_friction(nu_F: float, where: str) -> None:
@@ -62,7 +62,7 @@ def admit_belt(scene: Scene, nu_F: float, where: str) -> float:
     """Check a belt-equation answer (c = 0); returns the strip's largest strain
     T/(Λ + 2μ), the 1-D Hooke law of the reduction in `derivations.belt`."""
     check_friction(nu_F, where)
-    theta = np.linspace(-math.pi / 2, 0.0, BELT_NODES)
+    theta = np.linspace(-math.pi / 2, scene.end, BELT_NODES)
     args = (nu_F, scene.tau0, scene.r0, scene.rho, scene.g, scene.V)
     check_contact(belt.normal_reaction(theta, *args), where)
     Lam, mu = scene.lame

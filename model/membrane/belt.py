@@ -1,7 +1,8 @@
 """The c = 0 belt equation (`derivations.belt`): ν_F of a strip on the cylinder r0 with weight and
-speed, from T(0; ν_F) = τ_max, where T solves dT/dθ = ν_F (T + ϱ g r0 cos θ − ϱ V²) − ϱ g r0 sin θ,
-T(−π/2) = τ0. T is SymPy's closed form, generated into ``model/generated/belt.py``; ν_F is found
-by a bracketing root-find (Brent) to 1e-14.
+speed over the arc of contact θ, from T(−π/2 + θ; ν_F) = τ_max, where T solves
+dT/dx² = ν_F (T + ϱ g r0 cos x² − ϱ V²) − ϱ g r0 sin x², T(−π/2) = τ0. T is SymPy's closed form,
+generated into ``model/generated/belt.py``; ν_F is found by a bracketing root-find (Brent) to
+1e-14. The paper's Section 2.3 has θ = π/2 (``QUARTER``), Table 1's rig θ = 127π/360.
 """
 
 from __future__ import annotations
@@ -15,8 +16,22 @@ from model.core.errors import InadmissibleScene, ParameterError
 from model.core.validation import require_finite, require_positive
 from model.generated import belt
 
+QUARTER = math.pi / 2  # the paper's arc of contact: the pulled end leaves horizontally
 NU_F_MAX = 50.0  # upper end of the bracket searched for ν_F
 XTOL = 1e-14
+
+
+def check_arc(arc) -> float:
+    """The arc of contact θ ∈ (0, π], else ParameterError."""
+    x = require_finite("arc", arc)
+    if not 0.0 < x <= math.pi:
+        raise ParameterError(f"arc = {arc} (arc of contact, radians) must be in (0, pi]")
+    return x
+
+
+def end_angle(arc) -> float:
+    """x² = −π/2 + θ, where the strip leaves the surface toward τ_max (0.0 exactly at π/2)."""
+    return -QUARTER + arc
 
 
 def check_belt(tau0, tau_max, r0, rho, g, V):
@@ -32,24 +47,26 @@ def check_belt(tau0, tau_max, r0, rho, g, V):
     return tau0, tau_max, r0, float(rho), float(g), require_finite("V", V)
 
 
-def belt_nu_F(tau_max, tau0=1.0, r0=1.0, rho=0.0, g=9.81, V=0.0) -> float:
-    """ν_F with T(0; ν_F) = τ_max for the belt equation (Brent's method on [0, NU_F_MAX])."""
+def belt_nu_F(tau_max, tau0=1.0, r0=1.0, rho=0.0, g=9.81, V=0.0, arc=QUARTER) -> float:
+    """ν_F with T(−π/2 + θ; ν_F) = τ_max for the belt equation over the arc θ = ``arc``
+    (Brent's method on [0, NU_F_MAX])."""
     tau0, tau_max, r0, rho, g, V = check_belt(tau0, tau_max, r0, rho, g, V)
+    end = end_angle(check_arc(arc))
 
     def f(nu):
-        return float(belt.end_tension(nu, tau0, r0, rho, g, V)) - tau_max
+        return float(belt.tension(end, nu, tau0, r0, rho, g, V)) - tau_max
 
     if f(0.0) >= 0:
         raise InadmissibleScene(
-            f"tau_max = {tau_max} is reached without friction (T(0; nu_F=0) = "
+            f"tau_max = {tau_max} is reached without friction (T(end; nu_F=0) = "
             f"{f(0.0) + tau_max:.6g}): the weight alone carries it"
         )
     if f(NU_F_MAX) <= 0:
-        theta = np.linspace(-math.pi / 2, 0.0, 721)
+        theta = np.linspace(-QUARTER, end, 721)
         f_n = belt.normal_reaction(theta, 0.0, tau0, r0, rho, g, V).min()
         why = (f"the normal reaction reaches {f_n:.3g} < 0 (the strip lifts off)" if f_n < 0
                else "friction cannot raise the tension that far")  # fmt: skip
-        raise InadmissibleScene(f"no nu_F in [0, {NU_F_MAX}] gives T(0) = tau_max = "
+        raise InadmissibleScene(f"no nu_F in [0, {NU_F_MAX}] gives T(end) = tau_max = "
                                 f"{tau_max}: {why}")  # fmt: skip
     return brentq(f, 0.0, NU_F_MAX, xtol=XTOL, rtol=4 * np.finfo(float).eps)
 
@@ -59,6 +76,6 @@ def belt_tension(theta, nu_F, tau0=1.0, r0=1.0, rho=0.0, g=9.81, V=0.0):
     return belt.tension(np.asarray(theta, dtype=float), nu_F, tau0, r0, rho, g, V)
 
 
-def capstan_nu_F(tau_max, tau0=1.0) -> float:
-    """ln(τ_max/τ0)/(π/2): the capstan value (1) for the quarter-circle contact."""
-    return math.log(tau_max / tau0) / (math.pi / 2)
+def capstan_nu_F(tau_max, tau0=1.0, arc=QUARTER) -> float:
+    """ln(τ_max/τ0)/θ: the capstan value (1) for the arc of contact θ = ``arc``."""
+    return math.log(tau_max / tau0) / check_arc(arc)

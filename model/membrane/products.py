@@ -230,14 +230,16 @@ def _how(plan: Plan, r: GridResult) -> dict:
 
 
 def belt_of(scene: Scene) -> float:
-    return belt_nu_F(scene.tau_max, scene.tau0, scene.r0, scene.rho, scene.g, scene.V)
+    return belt_nu_F(scene.tau_max, scene.tau0, scene.r0, scene.rho, scene.g, scene.V,
+                     scene.arc)
 
 
 def figure4(cfg: dict) -> pd.DataFrame:
     """Figure 4: ν_F against τ_max (c = 0), with the capstan (1) and belt-equation values."""
     taus = cfg["membrane"]["figure4"]["tau_max"]
     table = _scan(cfg, [({"tau_max": t}, {"tau_max": t}) for t in taus])
-    table["nu_F_capstan"] = [capstan_nu_F(t, cfg["membrane"]["scene"]["tau0"]) for t in taus]
+    table["nu_F_capstan"] = [capstan_nu_F(t, s.tau0, s.arc)
+                             for t, s in ((t, scene_from(cfg, tau_max=t)) for t in taus)]
     table["nu_F_belt"] = [belt_of(scene_from(cfg, tau_max=t)) for t in taus]
     return table
 
@@ -316,7 +318,7 @@ def values(cfg: dict) -> pd.DataFrame:
                    f"{variant_plan.numerics.friction} friction")
     add("baseline_nu_F_belt", belt_result(scene, plan).nu_F, XTOL, "belt",
         note=f"c = 0 belt equation (derivations/belt.py), Brent root-find to {XTOL:g}")
-    add("baseline_nu_F_capstan", capstan_nu_F(scene.tau_max, scene.tau0), 0.0, "capstan",
+    add("baseline_nu_F_capstan", capstan_nu_F(scene.tau_max, scene.tau0, scene.arc), 0.0, "capstan",
         note="capstan (1): ln(tau_max/tau0)/(pi/2); the paper gives 0.258")
     add("baseline_nu_F_paper", 0.195, 0.0005, "printed", "160x250", "as printed in Section 2.3")
     ext = m["extension"]

@@ -3,6 +3,7 @@ solver (`Numerics`), each checked before any solve."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 from model.core.errors import ParameterError
@@ -23,7 +24,9 @@ BALANCES = ("equations", "none")
 
 @dataclass(frozen=True)
 class Scene:
-    """Physical parameters of one run (Section 2.3; the paper's defaults)."""
+    """Physical parameters of one run (Section 2.3; the paper's defaults). ``arc`` is the arc
+    of contact θ: the membrane covers x² ∈ (−π/2, −π/2 + θ), leaving the hanging side
+    vertically; the paper's θ = π/2 puts the pulled end x² = 0 horizontal."""
 
     tau_max: float = 1.5
     tau0: float = 1.0
@@ -35,6 +38,7 @@ class Scene:
     nu: float = 0.25
     V: float = 0.01
     rho: float = 0.01
+    arc: float = math.pi / 2
 
     def check(self) -> Scene:
         """Raise ParameterError for values outside the model's range, before any solve."""
@@ -53,7 +57,15 @@ class Scene:
             raise ParameterError(f"rho = {self.rho} must be non-negative")
         require_finite("g", self.g)
         require_finite("V", self.V)
+        if not 0.0 < require_finite("arc", self.arc) <= math.pi:
+            raise ParameterError(f"arc = {self.arc} (arc of contact, radians) must be in "
+                                 "(0, pi]")
         return self
+
+    @property
+    def end(self) -> float:
+        """x² = −π/2 + θ of the pulled edge ∂ω_Tmax (0.0 exactly for θ = π/2)."""
+        return -math.pi / 2 + self.arc
 
     @property
     def lame(self) -> tuple[float, float]:
@@ -67,7 +79,7 @@ class Numerics:
     """Discretisation and solver choices (config `membrane.numerics`)."""
 
     n1: int = 17  # nodes across x¹ ∈ (0, l) (full width; the half grid has (n1 + 1)/2)
-    n2: int = 25  # nodes along x² ∈ (−π/2, 0)
+    n2: int = 25  # nodes along x² ∈ (−π/2, −π/2 + arc)
     accuracy: int = 2  # of the finite differences and the quadrature: 2 or 4
     variant: str = "derived"
     closure: str = "derived_balance"

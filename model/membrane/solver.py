@@ -1,7 +1,7 @@
 """Section 2.3: a membrane dragged over the rigid surface of revolution
 σ = (x¹, φ sin x², φ cos x²), φ = r0 − 16c(x¹/l − ½)⁴, and its coefficient of friction ν_F.
 
-Unknowns: the residual displacement (u¹, u²) on an n1 × n2 node grid over (0, l) × (−π/2, 0)
+Unknowns: the residual displacement (u¹, u²) on an n1 × n2 node grid over (0, l) × (−π/2, −π/2 + θ)
 (or over (0, l/2) with the symmetry rows u¹ = 0, ∂₁u² = 0 on x¹ = l/2), ν_F, and a slack λ.
 Rows (all from the generated module of `derivations.membrane` or `derivations.membrane_kinetic`,
 see `equations_module`):
@@ -10,7 +10,7 @@ see `equations_module`):
   kinetic reading f^β = −ν_F f³ v^β/|v| against the sliding velocity v = (0, V/ψ₂) (default),
   or law (8) f^β = −ν_F f³ u^β/|u| regularised by (6)–(7) with ε; the x²-equation carries
   + λ (a uniform slack);
-- x² = −π/2, 0 (corners included): zero shear and the traction τ^2_2 = τ0, τ_max;
+- x² = −π/2, −π/2 + θ (corners included): zero shear and the traction τ^2_2 = τ0, τ_max;
   x¹ = 0, l: zero shear and τ^1_1 = 0 (Section 2.3's boundary conditions);
 - the gauge: the rigid rotation u² → u² + const is fixed by `gauge`: the corner value
   (default; for c ≥ 0 the corners carry the largest u² on ∂ω_T0, so this is the tightest
@@ -106,7 +106,7 @@ class MembraneProblem:
         self.module = equations_module(self.num.variant, self.num.friction)
         n1 = (self.num.n1 + 1) // 2 if self.num.symmetric else self.num.n1
         upper1 = scene.l / 2 if self.num.symmetric else scene.l
-        self.grid = Grid((0.0, -math.pi / 2), (upper1, 0.0), (n1, self.num.n2),
+        self.grid = Grid((0.0, -math.pi / 2), (upper1, scene.end), (n1, self.num.n2),
                          accuracy=self.num.accuracy)
         Lam, mu = scene.lame
         params = {
@@ -284,7 +284,7 @@ class MembraneProblem:
         gauge t0_max, an active-set loop: fix u² at one T0 node, solve, move the gauge to the
         node where u² on T0 is largest, until it stays."""
         if X0 is None:
-            capstan = math.log(self.scene.tau_max / self.scene.tau0) / (math.pi / 2)
+            capstan = math.log(self.scene.tau_max / self.scene.tau0) / self.scene.arc
             X0 = self.initial_guess(capstan if nu_F0 is None else nu_F0)
         X = np.array(X0, dtype=float)
         edge = self.grid.where(x2="min")

@@ -86,7 +86,7 @@ def known_limits(scene, r, where) -> tuple[dict, list, list]:
             values["nu_F_belt"] = number(belt)
             _compare("belt", r.nu_F, belt, r.nu_F_error + XTOL, passed, failed)
     if scene.c == 0 and scene.rho == 0:
-        cap = capstan_nu_F(scene.tau_max, scene.tau0)
+        cap = capstan_nu_F(scene.tau_max, scene.tau0, scene.arc)
         values["nu_F_capstan"] = number(cap)
         _compare("capstan", r.nu_F, cap, r.nu_F_error, passed, failed)
     return values, passed, failed
