@@ -49,6 +49,7 @@ include: "rules/foundation.smk"
 include: "rules/work_precision.smk"
 include: "rules/forensics.smk"
 include: "rules/stress.smk"
+include: "rules/chart.smk"
 include: "rules/notebooks.smk"
 include: "rules/docs.smk"
 

@@ -261,3 +261,37 @@ stress:
       - {n_theta_contact: 3}
       - {n_r: 4}
       - {n_x_contact: 4, n_theta_contact: 3, n_r: 4}
+
+# The correction chart nu_F / mu_capstan (results/chart/; model/membrane/chart.py): the
+# membrane of Section 2 over the tension ratio R = tau_max/tau0, the weight parameter
+# beta = rho g r0/tau0 and the curvature c, per arc of contact theta (mu_capstan = ln(R)/theta);
+# the scene tau0 = r0 = 1, rho = beta/g, E, nu, V, l and g of membrane.scene, membrane.numerics.
+chart:
+  arcs_deg: [90.0]        # arcs of contact theta in degrees (90: the paper's pi/2)
+  level: coarse           # which set of axes below the workflow computes
+  safety_factor: 2.0      # stated error of nu_F: this x the largest holdout difference + the
+                          # largest solve error of the nodes (holdouts sample, not bound, it)
+  numerics:               # overrides of membrane.numerics for the chart's solves: the grid
+    max_refinements: 0    # sequence only (Richardson error <= 5.2e-4 measured on the coarse
+                          # chart, against 1.2e-3 interpolation error; 1/3 of the cost)
+  coarse:                 # 48 nodes per arc, 32 of them 2-D solves (c != 0; 0.5-1 s each)
+    ratio: [1.2, 1.5, 2.0, 3.0]     # R; R > 1 + beta sin(theta) (friction carries the rest)
+    beta: [0.0, 0.05, 0.1, 0.15]    # 0.098 is the paper's scene (rho = 0.01, g = 9.81)
+    c: [-0.1, 0.0, 0.1]
+    chunk_size: 8         # nodes per job (results/chart/chunks/arc<deg>_<i>.csv)
+    holdouts:             # (R, beta, c) off the nodes, solved directly: the measured error
+      - [1.35, 0.025, -0.05]
+      - [1.75, 0.125, 0.05]
+      - [2.5, 0.075, -0.05]
+      - [1.75, 0.025, 0.05]
+  full:                   # 192 nodes per arc, 160 2-D solves
+    ratio: [1.1, 1.2, 1.35, 1.5, 1.75, 2.0, 2.5, 3.0]
+    beta: [0.0, 0.05, 0.1, 0.15]
+    c: [-0.1, -0.05, 0.0, 0.05, 0.1, 0.15]
+    chunk_size: 8
+    holdouts:
+      - [1.15, 0.025, -0.075]
+      - [1.4, 0.125, 0.025]
+      - [2.25, 0.075, -0.025]
+      - [1.6, 0.025, 0.125]
+      - [2.75, 0.125, 0.075]

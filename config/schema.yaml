@@ -56,6 +56,24 @@ $defs:
       accuracy: {enum: [2, 4]}
       grids: {type: array, minItems: 3,
               items: {type: array, minItems: 2, maxItems: 2, items: {type: integer, minimum: 5}}}
+  chart_level:
+    description: "the chart's axes (each ascending), its chunking and its holdouts"
+    type: object
+    additionalProperties: false
+    required: [ratio, beta, c, chunk_size, holdouts]
+    properties:
+      ratio: {type: array, minItems: 2, items: {type: number, exclusiveMinimum: 1},
+              description: "tension ratios R = tau_max/tau0 (> 1)"}
+      beta: {type: array, minItems: 2, items: {$ref: "#/$defs/non_negative"},
+             description: "weight parameters beta = rho g r0/tau0"}
+      c: {type: array, minItems: 2, items: {type: number, exclusiveMaximum: 1},
+          description: "curvature parameters c (< r0 = 1)"}
+      chunk_size: {type: integer, minimum: 1, description: "nodes per workflow job"}
+      holdouts:
+        description: "(R, beta, c) points off the nodes, solved directly to measure the error"
+        type: array
+        minItems: 1
+        items: {type: array, minItems: 3, maxItems: 3, items: {type: number}}
   foundation_sequence:
     type: object
     additionalProperties: false
@@ -360,3 +378,22 @@ properties:
             description: "foundation.numerics overrides: grids besides foundation.grid_study's"
             type: array
             items: {$ref: "#/$defs/foundation_numerics"}
+  chart:
+    description: The correction chart nu_F / mu_capstan (results/chart/), per arc of contact.
+    type: object
+    additionalProperties: false
+    required: [arcs_deg, level, safety_factor, numerics]
+    properties:
+      arcs_deg:
+        description: "arcs of contact theta in degrees, mu_capstan = ln(R)/theta"
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, maximum: 90}
+      level: {enum: [coarse, full], description: "which set of axes the workflow computes"}
+      safety_factor: {type: number, minimum: 1,
+                      description: "stated error: this x the largest holdout difference + the solve error"}
+      numerics: {$ref: "#/$defs/membrane_numerics",
+                 description: "overrides of membrane.numerics for the chart's solves"}
+      coarse: {$ref: "#/$defs/chart_level"}
+      full: {$ref: "#/$defs/chart_level"}

@@ -27,7 +27,7 @@ FOUNDATION_SCAN = ("foundation.scene", "foundation.numerics", "foundation.fields
 class Product:
     name: str  # results/<name>.csv
     compute: str  # "module:function"
-    reads: tuple[str, ...]  # the config entries the function reads ("section.key")
+    reads: tuple[str, ...]  # the config entries the function reads ("section.key", "section")
 
     def function(self):
         module, function = self.compute.split(":")
@@ -35,11 +35,14 @@ class Product:
 
     def config(self, config: dict) -> dict:
         """The part of ``config`` this product reads (ParameterError if an entry is missing);
-        an entry of value null is kept."""
+        an entry of value null is kept, an entry without a dot is a whole section."""
         out: dict = {}
         for dotted in self.reads:
-            section, key = dotted.split(".", 1)
-            out.setdefault(section, {})[key] = entry(config, dotted)
+            section, _, key = dotted.partition(".")
+            if key:
+                out.setdefault(section, {})[key] = entry(config, dotted)
+            else:
+                out[section] = entry(config, section)
         return out
 
 
@@ -66,6 +69,9 @@ PRODUCTS = {
           for name, table in (("foundation", "table"), ("foundation_summary", "summary"))],
         Product("stress/membrane", "model.membrane.stress:membrane", (*MEMBRANE_SCAN,
                 "stress.membrane")),
+        *[Product(f"chart/{name}", f"model.membrane.chart:{function}", (*MEMBRANE_SCAN,
+                  "chart"))
+          for name, function in (("nodes", "chart"), ("interpolation_error", "chart_error"))],
         Product("stress/foundation", "model.foundation.stress:foundation", (
                 "foundation.scene", "foundation.numerics", "foundation.grid_study",
                 "stress.foundation")),

@@ -1,0 +1,291 @@
+"""The correction chart (results/chart/): ν_F / μ_capstan of the Section 2 membrane model over
+the tension ratio R = τ_max/τ₀, the weight parameter β = ϱ g r₀/τ₀ and the curvature c, for
+each arc of contact θ of ``chart.arcs_deg``, where μ_capstan = ln(R)/θ is the capstan
+equation (1) read with that arc. An experimenter who measured R on a body of curvature c with
+a fabric of weight β reads off how far the capstan μ is from the membrane's ν_F (`interpolate`).
+
+In the paper's non-dimensional variables a scene of the chart is τ₀ = r₀ = 1, τ_max = R,
+ϱ = β/g (`chart_scene`); E, ν, V, l and g are ``membrane.scene``'s, the numerics
+``membrane.numerics``'s with ``chart.numerics`` (by default no refinement beyond the grid
+sequence: its Richardson error, which the stated error includes, is at most a fifth of the
+interpolation error, at a third of the cost). Each node is solved from scratch by
+`model.membrane.products.answer` (the belt equation at c = 0, the 2-D solver with its
+Richardson error elsewhere), so a chart cut into chunks (``chunk_size`` nodes, one workflow
+job each) merges into exactly the table computed in one piece. A node ends as a result or as
+the model error it raised (column ``status``: InadmissibleScene, ConvergenceError,
+ResolutionError); its value columns are text, a number or ``none``, as in the stress tables
+(`model.core.stress`): never NaN.
+
+The chart's stated error (results/chart/interpolation_error.csv, `interpolation_error`) is
+measured: ν_F interpolated at the ``holdouts`` (points off the nodes) against direct solves
+there, its largest difference times ``safety_factor`` (the holdouts sample the chart, they
+do not bound it), plus the largest solve error of the chart's nodes.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cache, cached_property
+
+import numpy as np
+import pandas as pd
+from scipy.interpolate import BarycentricInterpolator
+
+from model.core.errors import InadmissibleScene, ParameterError
+from model.core.stress import NONE, attempt, message, number
+from model.membrane.belt import capstan_nu_F
+from model.membrane.products import Plan, answer, grid_text, plan_from
+from model.membrane.scene import Scene
+from model.membrane.stress import with_numerics
+
+AXES = ("ratio", "beta", "c")  # R = tau_max/tau0, beta = rho g r0/tau0, c
+POINTS = 4  # nodes per axis of the local interpolation (cubic where the axis has four)
+VALUE_COLUMNS = ("nu_F", "nu_F_error", "correction", "correction_error")
+COLUMNS = ("node", "arc_deg", *AXES, "mu_capstan", "status", "method", *VALUE_COLUMNS, "grids",
+           "message")  # fmt: skip
+ERROR_COLUMNS = ("arc_deg", "holdouts", "compared", "max_abs_error", "median_abs_error",
+                 "max_relative_error", "median_relative_error", "max_abs_error_nu_F",
+                 "max_solve_error_nu_F", "safety_factor", "stated_error_nu_F")  # fmt: skip
+
+
+def arc_name(arc_deg: float) -> str:
+    """The arc as it appears in file names (results/chart/arc<name>.csv): 90, 63.5."""
+    return f"{float(arc_deg):g}"
+
+
+def level(cfg: dict) -> dict:
+    """The axes, chunk size and holdouts of ``chart.level``."""
+    chart = cfg["chart"]
+    if chart["level"] not in chart:
+        raise ParameterError(f"chart lacks {chart['level']!r} (named by chart.level)")
+    return chart[chart["level"]]
+
+
+def chart_config(cfg: dict, arcs_deg: list[float]) -> dict:
+    """The configuration of a chart job: ``chart`` cut to the arcs ``arcs_deg`` and the chosen
+    level (so that adding an arc or editing the other level reruns none of the other jobs)."""
+    chart = cfg["chart"]
+    return {**cfg, "chart": {"arcs_deg": [float(a) for a in arcs_deg], "level": chart["level"],
+                             "safety_factor": chart["safety_factor"],
+                             "numerics": chart["numerics"],
+                             chart["level"]: level(cfg)}}  # fmt: skip
+
+
+def chart_scene(R: float, beta: float, c: float, arc: float, cfg: dict) -> Scene:
+    """The membrane scene of chart point (R, β, c) for the arc ``arc`` (radians): τ₀ = r₀ = 1,
+    τ_max = R, ϱ = β/g, the rest from ``membrane.scene`` (Section 2.3); checked."""
+    s = cfg["membrane"]["scene"]
+    if not s["g"] > 0:
+        raise ParameterError(f"membrane.scene.g = {s['g']} must be positive for the chart "
+                             "(rho = beta/g)")  # fmt: skip
+    if not math.isclose(arc, math.pi / 2):
+        raise ParameterError(f"chart.arcs_deg: arc {math.degrees(arc):g}: the membrane model "
+                             "has the quarter circle (90) only")
+    return Scene(tau0=1.0, r0=1.0, tau_max=float(R), rho=float(beta) / s["g"], g=s["g"],
+                 c=float(c), E=s["E"], nu=s["nu"], V=s["V"], l=s["l"]).check()  # fmt: skip
+
+
+def chart_plan(cfg: dict) -> Plan:
+    """The numerics of the chart's solves: ``membrane.numerics`` with ``chart.numerics``."""
+    return plan_from(with_numerics(cfg, cfg["chart"]["numerics"]))
+
+
+def nodes(cfg: dict) -> list[tuple[float, float, float]]:
+    """The chart's (R, β, c) nodes, in the order of the table: c, then β, then R."""
+    lv = level(cfg)
+    return [(r, b, c) for c in lv["c"] for b in lv["beta"] for r in lv["ratio"]]
+
+
+def chunk_count(cfg: dict) -> int:
+    """The number of chunks of ``chunk_size`` nodes an arc's chart is cut into."""
+    return -(-len(nodes(cfg)) // level(cfg)["chunk_size"])
+
+
+def _arc_deg(cfg: dict, arc_deg: float) -> float:
+    if float(arc_deg) not in [float(a) for a in cfg["chart"]["arcs_deg"]]:
+        raise ParameterError(f"arc {arc_deg:g} is not in chart.arcs_deg = "
+                             f"{cfg['chart']['arcs_deg']}")  # fmt: skip
+    return float(arc_deg)
+
+
+@cache
+def _solve(scene: Scene, plan):
+    """(outcome, result or error) of one node (each solved once per process)."""
+    return attempt(f"chart node {scene}", answer, scene, plan)
+
+
+def node_row(cfg: dict, arc_deg: float, index: int) -> dict:
+    """The chart row of node ``index`` for the arc ``arc_deg`` (degrees)."""
+    R, beta, c = nodes(cfg)[index]
+    arc = math.radians(arc_deg)
+    scene, plan = chart_scene(R, beta, c, arc, cfg), chart_plan(cfg)
+    mu = mu_capstan(R, arc_deg)
+    row = {"node": index, "arc_deg": arc_deg, "ratio": R, "beta": beta, "c": c,
+           "mu_capstan": mu}  # fmt: skip
+    outcome, got = _solve(scene, plan)
+    if outcome in ("traceback", "ParameterError"):  # a bug or bad input: not a chart row
+        raise got
+    if outcome != "result":
+        return {**row, "status": outcome, "method": NONE,
+                **dict.fromkeys(VALUE_COLUMNS, NONE), "grids": NONE, "message": message(got)}
+    return {**row, "status": "result", "method": got.method, "nu_F": number(got.nu_F),
+            "nu_F_error": number(got.nu_F_error), "correction": number(got.nu_F / mu),
+            "correction_error": number(got.nu_F_error / mu),
+            "grids": grid_text(got.grids) or NONE, "message": NONE}  # fmt: skip
+
+
+def chunk(cfg: dict, arc_deg: float, index: int) -> pd.DataFrame:
+    """Chunk ``index`` of the arc's chart: nodes index·k … (index + 1)·k − 1, k = chunk_size."""
+    arc_deg = _arc_deg(cfg, arc_deg)
+    if not 0 <= index < chunk_count(cfg):
+        raise ParameterError(f"chunk {index} of arc {arc_deg:g}: the chart has "
+                             f"{chunk_count(cfg)} chunks (0 ... {chunk_count(cfg) - 1})")
+    k = level(cfg)["chunk_size"]
+    rows = range(index * k, min((index + 1) * k, len(nodes(cfg))))
+    return pd.DataFrame([node_row(cfg, arc_deg, i) for i in rows], columns=COLUMNS)
+
+
+def merge(cfg: dict, arc_deg: float, chunks: list[pd.DataFrame]) -> pd.DataFrame:
+    """The arc's chart from its chunks: every node exactly once (ParameterError otherwise),
+    in node order."""
+    arc_deg = _arc_deg(cfg, arc_deg)
+    table = pd.concat(chunks, ignore_index=True)
+    seen = table["node"].astype(int).tolist()
+    expected = list(range(len(nodes(cfg))))
+    if sorted(seen) != expected or not np.allclose(table["arc_deg"].astype(float), arc_deg):
+        missing = sorted(set(expected) - set(seen))
+        twice = sorted({n for n in seen if seen.count(n) > 1})
+        raise ParameterError(f"chunks of arc {arc_deg:g} do not cover the chart once: nodes "
+                             f"missing {missing}, repeated {twice}")  # fmt: skip
+    return table.sort_values("node", ignore_index=True)[list(COLUMNS)]
+
+
+def read(path) -> pd.DataFrame:
+    """A chart or chunk CSV as written: the text columns as text (``none`` stays a word)."""
+    text = ("status", "method", *VALUE_COLUMNS, "grids", "message")
+    return pd.read_csv(path, dtype=dict.fromkeys(text, str), keep_default_na=False)
+
+
+def arc_chart(cfg: dict, arc_deg: float) -> pd.DataFrame:
+    """The arc's chart in one piece (what `merge` of its chunks must equal)."""
+    return merge(cfg, arc_deg, [chunk(cfg, arc_deg, i) for i in range(chunk_count(cfg))])
+
+
+def chart(cfg: dict) -> pd.DataFrame:
+    """Every arc's chart, one after the other (results/chart/arc<deg>.csv stacked)."""
+    return pd.concat([arc_chart(cfg, a) for a in cfg["chart"]["arcs_deg"]], ignore_index=True)
+
+
+@dataclass(frozen=True)
+class Chart:
+    """One arc's chart (its rows of results/chart/arc<deg>.csv) and the stated error of ν_F
+    interpolated on it (``stated_error_nu_F`` of results/chart/interpolation_error.csv)."""
+
+    nodes: pd.DataFrame
+    stated_error_nu_F: float
+
+    @cached_property
+    def grid(self) -> tuple[list[np.ndarray], np.ndarray, np.ndarray]:
+        """(the axes, ν_F on the nodes (NaN where none: in memory only), each node's status)."""
+        table = self.nodes.astype({a: float for a in AXES})
+        axes = [np.unique(table[a].to_numpy()) for a in AXES]
+        values = np.full([len(x) for x in axes], np.nan)
+        status = np.full(values.shape, "", dtype=object)
+        for row in table.itertuples():
+            at = tuple(int(np.searchsorted(x, getattr(row, a)))
+                       for x, a in zip(axes, AXES, strict=True))  # fmt: skip
+            status[at] = row.status
+            if row.status == "result":
+                values[at] = float(row.nu_F)
+        return axes, values, status
+
+    @property
+    def arc_deg(self) -> float:
+        return float(self.nodes["arc_deg"].iloc[0])
+
+
+def _nu_F(chart: Chart, R: float, beta: float, c: float) -> float:
+    """ν_F at (R, β, c) by Lagrange interpolation, axis by axis in (ln R, β, c), on the
+    `POINTS` nodes around the point along each axis (cubic; fewer where an axis has fewer).
+    ParameterError naming the coordinate outside the chart; InadmissibleScene if a node used
+    has no value."""
+    axes, values, status = chart.grid
+    windows = []
+    for name, x, q in zip(("ratio R", "beta", "c"), axes, (R, beta, c), strict=True):
+        if not x[0] <= q <= x[-1]:
+            raise ParameterError(f"{name} = {q:g} is outside the chart's range "
+                                 f"[{x[0]:g}, {x[-1]:g}]")  # fmt: skip
+        m = min(POINTS, len(x))
+        lo = min(max(int(np.searchsorted(x, q)) - m // 2, 0), len(x) - m)
+        windows.append(slice(lo, lo + m))
+    used = status[tuple(windows)]
+    if (used != "result").any():
+        raise InadmissibleScene(
+            f"the chart has no value at a node around R = {R:g}, beta = {beta:g}, c = {c:g}: "
+            f"{sorted(set(used[used != 'result']))}")
+    v = values[tuple(windows)]
+    coords = [np.log(axes[0]), axes[1], axes[2]]
+    for x, w, q in zip(coords, windows, (math.log(R), beta, c), strict=True):
+        v = BarycentricInterpolator(x[w], v, axis=0)(q)
+    return float(v)
+
+
+def mu_capstan(R: float, arc_deg: float) -> float:
+    """μ_capstan = ln(R)/θ, the capstan equation (1) with the arc θ = ``arc_deg``."""
+    return capstan_nu_F(R)
+
+
+def interpolate(table: Chart, R: float, beta: float, c: float) -> tuple[float, float]:
+    """(ν_F/μ_capstan, its error bound) at (R, β, c), μ_capstan = ln(R)/θ: ν_F interpolated
+    (`_nu_F`), the bound the chart's stated error of ν_F over μ_capstan."""
+    mu = mu_capstan(R, table.arc_deg)
+    return (_nu_F(table, R, beta, c) / mu, table.stated_error_nu_F / mu)
+
+
+def _max_solve_error(nodes_table: pd.DataFrame) -> float:
+    done = nodes_table[nodes_table["status"] == "result"]
+    return float(done["nu_F_error"].astype(float).max()) if len(done) else 0.0
+
+
+def interpolation_error(cfg: dict, charts: dict[float, pd.DataFrame]) -> pd.DataFrame:
+    """results/chart/interpolation_error.csv: per arc, the correction interpolated at the
+    holdouts against direct solves (absolute and relative: max and median), the largest
+    difference in ν_F, the chart's largest solve error and the stated error of ν_F,
+    ``safety_factor`` × the largest difference + the largest solve error. A holdout whose
+    direct solve or interpolation is refused is counted in ``holdouts`` only."""
+    safety, holdouts, rows = cfg["chart"]["safety_factor"], level(cfg)["holdouts"], []
+    plan = chart_plan(cfg)
+    for arc_deg in cfg["chart"]["arcs_deg"]:
+        table = charts[arc_deg]
+        on = Chart(table, 0.0)
+        gaps, mus, directs = [], [], []
+        for R, beta, c in holdouts:
+            outcome, direct = _solve(chart_scene(R, beta, c, math.radians(arc_deg), cfg), plan)
+            if outcome == "traceback":
+                raise direct
+            got = attempt("holdout", _nu_F, on, R, beta, c)
+            if outcome == "result" and got[0] == "result":
+                gaps.append(abs(got[1] - direct.nu_F))
+                mus.append(mu_capstan(R, arc_deg))
+                directs.append(direct.nu_F)
+        if not gaps:
+            raise ParameterError(f"chart.{cfg['chart']['level']}.holdouts: none gives a value "
+                                 f"to compare at arc {arc_deg:g}")  # fmt: skip
+        gap, absolute = np.array(gaps), np.array(gaps) / np.array(mus)
+        relative = gap / np.abs(directs)  # of the correction as of nu_F: the same mu divides
+        solve_error = _max_solve_error(table)
+        rows.append({"arc_deg": float(arc_deg), "holdouts": len(holdouts), "compared": len(gaps),
+                     "max_abs_error": absolute.max(), "median_abs_error": np.median(absolute),
+                     "max_relative_error": relative.max(),
+                     "median_relative_error": np.median(relative),
+                     "max_abs_error_nu_F": gap.max(), "max_solve_error_nu_F": solve_error,
+                     "safety_factor": safety,
+                     "stated_error_nu_F": safety * gap.max() + solve_error})  # fmt: skip
+    return pd.DataFrame(rows, columns=ERROR_COLUMNS)
+
+
+def chart_error(cfg: dict) -> pd.DataFrame:
+    """`interpolation_error` on the charts computed in one piece (the workflow reads them
+    from results/chart/arc<deg>.csv instead)."""
+    return interpolation_error(cfg, {a: arc_chart(cfg, a) for a in cfg["chart"]["arcs_deg"]})
