@@ -267,7 +267,8 @@ stress:
 # beta = rho g r0/tau0 and the curvature c, per arc of contact theta (mu_capstan = ln(R)/theta);
 # the scene tau0 = r0 = 1, rho = beta/g, E, nu, V, l and g of membrane.scene, membrane.numerics.
 chart:
-  arcs_deg: [90.0]        # arcs of contact theta in degrees (90: the paper's pi/2)
+  arcs_deg: [90.0, 63.5]  # arcs of contact theta in degrees: the paper's pi/2 and Table 1's
+                          # arm phantom, 127 pi/360 (experiment.contact_angle_deg)
   level: coarse           # which set of axes below the workflow computes
   safety_factor: 2.0      # stated error of nu_F: this x the largest holdout difference + the
                           # largest solve error of the nodes (holdouts sample, not bound, it)

@@ -389,7 +389,7 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: number, exclusiveMinimum: 0, maximum: 90}
+        items: {type: number, exclusiveMinimum: 0, maximum: 180}
       level: {enum: [coarse, full], description: "which set of axes the workflow computes"}
       safety_factor: {type: number, minimum: 1,
                       description: "stated error: this x the largest holdout difference + the solve error"}

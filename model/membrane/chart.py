@@ -79,11 +79,9 @@ def chart_scene(R: float, beta: float, c: float, arc: float, cfg: dict) -> Scene
     if not s["g"] > 0:
         raise ParameterError(f"membrane.scene.g = {s['g']} must be positive for the chart "
                              "(rho = beta/g)")  # fmt: skip
-    if not math.isclose(arc, math.pi / 2):
-        raise ParameterError(f"chart.arcs_deg: arc {math.degrees(arc):g}: the membrane model "
-                             "has the quarter circle (90) only")
     return Scene(tau0=1.0, r0=1.0, tau_max=float(R), rho=float(beta) / s["g"], g=s["g"],
-                 c=float(c), E=s["E"], nu=s["nu"], V=s["V"], l=s["l"]).check()  # fmt: skip
+                 c=float(c), arc=float(arc), E=s["E"], nu=s["nu"], V=s["V"],
+                 l=s["l"]).check()  # fmt: skip
 
 
 def chart_plan(cfg: dict) -> Plan:
@@ -233,7 +231,7 @@ def _nu_F(chart: Chart, R: float, beta: float, c: float) -> float:
 
 def mu_capstan(R: float, arc_deg: float) -> float:
     """μ_capstan = ln(R)/θ, the capstan equation (1) with the arc θ = ``arc_deg``."""
-    return capstan_nu_F(R)
+    return capstan_nu_F(R, arc=math.radians(arc_deg))
 
 
 def interpolate(table: Chart, R: float, beta: float, c: float) -> tuple[float, float]:
