@@ -33,7 +33,6 @@ import pandas as pd
 from model.core import config as configuration
 from model.core.errors import ConvergenceError, InadmissibleScene, ParameterError
 from model.core.products import PRODUCTS, compute, write_csv, write_json
-from model.membrane import chart
 
 EXIT = {ParameterError: 2, InadmissibleScene: 3, ConvergenceError: 4}
 log = logging.getLogger("model")
@@ -120,7 +119,10 @@ def _guarded(work) -> int:
 
 
 def chart_table(args, config: dict) -> pd.DataFrame:
-    """The table of a ``chart-*`` command."""
+    """The table of a ``chart-*`` command (the chart module imported only here, as the products'
+    modules are: a job imports the code of its own section only)."""
+    from model.membrane import chart
+
     if args.command == "chart-chunk":
         return chart.chunk(config, args.arc_deg, args.index)
     tables = [chart.read(path) for path in args.tables]

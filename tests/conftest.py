@@ -10,14 +10,16 @@ import yaml
 from model.core.products import compute
 
 ROOT = Path(__file__).parents[1]
-# measured in the regression test (one core): the stress tables 56 s and 85 s, the figure
+# measured in the regression test (one core): the stress tables 56 s and 85 s, the chart
+# (two arcs, 64 2-D solves and 8 holdouts: about 60 s, shared by its two products), the figure
 # products 5-20 s each (Figures 9 and 10 share their solves), the forensic study ~1000 scenes
 # (minutes; its two membrane and two foundation products share one computation each); the
 # others below 1 s
 SLOW_PRODUCTS = ("stress/membrane", "stress/foundation", "figure6", "figure7", "figure8",
                  "figure9", "figure10", "values", "forensics/membrane",
                  "forensics/membrane_summary", "forensics/foundation",
-                 "forensics/foundation_summary")  # fmt: skip
+                 "forensics/foundation_summary", "chart/nodes",
+                 "chart/interpolation_error")  # fmt: skip
 
 
 def load_config() -> dict:

@@ -1,6 +1,7 @@
 """The configuration cut down to cheap scenes, for tests that run products or the workflow:
 every scan three points (enough for a trend), coarse grids, a small grid study, a small
-forensic study, a small work-precision study and a stress suite of one scene per sweep."""
+forensic study, a small work-precision study, a stress suite of one scene per sweep and a
+correction chart of one arc, 12 nodes in 3 chunks."""
 
 import copy
 from pathlib import Path
@@ -60,4 +61,7 @@ def small_config() -> dict:
     s = cfg["stress"]
     s["membrane"].update(sweeps={"tau_max": [1.5]}, capstan_tau_max=[], grids=[], c=[])
     s["foundation"].update(refinement=[{}], sweeps={"E_bar": [10.0]}, grids=[])
+    cfg["chart"].update(arcs_deg=[90.0], level="coarse", coarse={
+        "ratio": [1.2, 1.6, 2.0], "beta": [0.0, 0.1], "c": [0.0, 0.1], "chunk_size": 4,
+        "holdouts": [[1.4, 0.05, 0.05], [1.8, 0.05, 0.05]]})  # fmt: skip
     return cfg

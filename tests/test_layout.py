@@ -51,6 +51,7 @@ JOBS = {  # job: (product, the config sections it reads, its code list in rules/
     "forensics/foundation": ("forensics/foundation", ("foundation", "forensics"),
                              "forensics_foundation"),
     "stress/membrane": ("stress/membrane", ("membrane", "stress"), "membrane"),
+    "chart": ("chart/nodes", ("membrane", "chart"), "membrane"),
     "stress/foundation": ("stress/foundation", ("foundation", "stress"), "foundation"),
 }
 PROBE = """

@@ -136,3 +136,27 @@ stress/foundation:
   columns:
     force_imbalance: {rtol: 0.0, atol: 1.0e-9}
     message: {words: true}
+# The correction chart (results/chart/; model/membrane/chart.py). nu_F and nu_F_error as the
+# membrane products (Newton to 1e-11, belt closed form at c = 0; every node solved from
+# scratch, so the chunked workflow writes the same bytes: checked, results/chart/ against these
+# references, equal). correction = nu_F / mu_capstan with mu_capstan >= ln(1.2)/(pi/2) = 0.116,
+# so its noise is <= 1e-9 / 0.116 < 1e-8; mu_capstan is a closed form. status, method, grids
+# compare exactly (no refinement: chart.numerics), message its words only, as the stress tables.
+chart/nodes:
+  default: {rtol: 0.0, atol: 1.0e-9}
+  columns:
+    mu_capstan: {rtol: 1.0e-12, atol: 0.0}
+    correction: {rtol: 0.0, atol: 1.0e-8}
+    correction_error: {rtol: 0.0, atol: 1.0e-8}
+    message: {words: true}
+# Differences of interpolated and direct nu_F (~1e-3, each under the 1e-9 noise above): the
+# nu_F columns atol 1e-9 (stated_error_nu_F: 2 x that + one nu_F_error, 3e-9); over
+# mu_capstan (>= 0.167 at the holdouts) < 1e-8; relative, over nu_F >= 0.05 there, < 1e-7.
+chart/interpolation_error:
+  default: {rtol: 0.0, atol: 1.0e-9}
+  columns:
+    max_abs_error: {rtol: 0.0, atol: 1.0e-8}
+    median_abs_error: {rtol: 0.0, atol: 1.0e-8}
+    max_relative_error: {rtol: 0.0, atol: 1.0e-7}
+    median_relative_error: {rtol: 0.0, atol: 1.0e-7}
+    stated_error_nu_F: {rtol: 0.0, atol: 3.0e-9}
