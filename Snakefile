@@ -60,8 +60,9 @@ rule all:
     default_target: True
 
 
-localrules:
+localrules:  # a file of configuration, and the drawings: seconds each, on the submitting node
     job_config,
+    figure,
 
 
 rule job_config:
@@ -74,6 +75,8 @@ rule job_config:
         job="|".join(sorted(JOB_CONFIGS)),
     log:
         "logs/config/{job}.log",
+    benchmark:
+        "logs/benchmarks/job_config/config/{job}.tsv"
     threads: 1
     run:
         with open(output[0], "w") as f:
@@ -99,6 +102,8 @@ rule figure:
         job="|".join(sorted(FIGURE_JOBS)),
     log:
         "logs/{job}_figure.log",
+    benchmark:
+        "logs/benchmarks/figure/{job}_figure.tsv"
     conda:
         "envs/paper.yaml"
     threads: 1

@@ -19,6 +19,8 @@ rule codegen:
         name="|".join(sorted(CODEGEN_TARGETS)),
     log:
         "logs/codegen/{name}.log",
+    benchmark:
+        "logs/benchmarks/codegen/codegen/{name}.tsv"
     conda:
         "../envs/paper.yaml"
     threads: 1

@@ -42,6 +42,8 @@ rule workflow_config:
         "results/config.json",
     log:
         "logs/workflow_config.log",
+    benchmark:
+        "logs/benchmarks/workflow_config/workflow_config.tsv"
     threads: 1
     resources:
         mem_mb=200,
@@ -58,6 +60,8 @@ rule rulegraph:
         "results/rulegraph.svg",
     log:
         "logs/rulegraph.log",
+    benchmark:
+        "logs/benchmarks/rulegraph/rulegraph.tsv"
     conda:
         "../envs/paper.yaml"
     threads: 1
@@ -84,6 +88,8 @@ rule docs:
         directory("results/site"),
     log:
         "logs/docs.log",
+    benchmark:
+        "logs/benchmarks/docs/docs.tsv"
     conda:
         "../envs/paper.yaml"
     threads: 1

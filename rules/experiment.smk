@@ -19,6 +19,8 @@ rule experiment_data:
         name="|".join(EXPERIMENT_PRODUCTS),
     log:
         "logs/{name}.log",
+    benchmark:
+        "logs/benchmarks/experiment_data/{name}.tsv"
     conda:
         "../envs/paper.yaml"
     threads: 1

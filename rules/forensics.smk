@@ -28,6 +28,8 @@ rule forensics_data:
         section="|".join(FORENSICS),
     log:
         "logs/forensics/{section}.log",
+    benchmark:
+        "logs/benchmarks/forensics_data/forensics/{section}.tsv"
     conda:
         "../envs/paper.yaml"
     threads: 2

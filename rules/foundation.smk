@@ -28,6 +28,8 @@ rule foundation_data:
         fields=directory("results/fields/figure8"),
     log:
         "logs/figure8.log",
+    benchmark:
+        "logs/benchmarks/foundation_data/figure8.tsv"
     conda:
         "../envs/paper.yaml"
     threads: 1
@@ -53,6 +55,8 @@ rule foundation_data_a0:
         fields10=directory("results/fields/figure10"),
     log:
         "logs/figure9_figure10.log",
+    benchmark:
+        "logs/benchmarks/foundation_data_a0/figure9_figure10.tsv"
     conda:
         "../envs/paper.yaml"
     threads: 1
@@ -72,6 +76,8 @@ rule foundation_grid_study:
                category=SECTION_3_3, subcategory="grid study"),
     log:
         "logs/foundation_grid_study.log",
+    benchmark:
+        "logs/benchmarks/foundation_grid_study/foundation_grid_study.tsv"
     priority: -10
     conda:
         "../envs/paper.yaml"

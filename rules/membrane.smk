@@ -36,6 +36,8 @@ rule membrane_data:
         job="|".join(sorted(MEMBRANE_JOBS)),
     log:
         "logs/{job}.log",
+    benchmark:
+        "logs/benchmarks/membrane_data/{job}.tsv"
     conda:
         "../envs/paper.yaml"
     threads: 1
@@ -54,6 +56,8 @@ rule values_json:
         "results/values.json",
     log:
         "logs/values_json.log",
+    benchmark:
+        "logs/benchmarks/values_json/values_json.tsv"
     conda:
         "../envs/paper.yaml"
     threads: 1

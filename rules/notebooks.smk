@@ -34,6 +34,8 @@ rule notebook:
         "results/notebooks/{name}.ipynb",
     log:
         "logs/notebooks/{name}.log",
+    benchmark:
+        "logs/benchmarks/notebook/notebooks/{name}.tsv"
     wildcard_constraints:
         name="[0-9][0-9]_[A-Za-z0-9_]+",
     conda:

@@ -19,6 +19,8 @@ rule stress_data:
         section="|".join(STRESS_SECTIONS),
     log:
         "logs/stress/{section}.log",
+    benchmark:
+        "logs/benchmarks/stress_data/stress/{section}.tsv"
     conda:
         "../envs/paper.yaml"
     priority: -10

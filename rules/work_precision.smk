@@ -24,6 +24,8 @@ rule work_precision_data:
         section="|".join(WORK_PRECISION),
     log:
         "logs/work_precision/{section}.log",
+    benchmark:
+        "logs/benchmarks/work_precision_data/work_precision/{section}.tsv"
     priority: -10
     conda:
         "../envs/paper.yaml"
