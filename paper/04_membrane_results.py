@@ -350,3 +350,64 @@ if stress is not None:
     refused = stress[stress["outcome"] != "result"]
     for row in refused.itertuples():
         print(f"{row.sweep} = {row.value} on {row.path}: {row.outcome}: {row.message[:160]}")
+
+# %% [markdown]
+# ## A correction chart for experimenters: ν_F / μ_capstan (`results/chart/`)
+#
+# The capstan equation (1) turns a measured tension ratio R = τ_max/τ₀ over an arc of contact
+# θ into μ_capstan = ln(R)/θ. The chart (`model/membrane/chart.py`, `snakemake --cores 2
+# chart`) gives the membrane model's ν_F over that μ on a grid of R, of the weight parameter
+# β = ϱ g r₀/τ₀ and of the curvature c, for each arc of `chart.arcs_deg` (the paper's π/2 and
+# the arm phantom's 127π/360 of Table 1): the scene τ₀ = r₀ = 1, τ_max = R, ϱ = β/g, with E, ν,
+# V and l of the baseline. At c = 0 the belt equation answers exactly (at β = 0 it is the
+# capstan equation: the correction is 1); elsewhere the 2-D solver with its Richardson error.
+# Each node that the model refuses (the weight alone carrying the tension, a grid sequence
+# that does not converge) is a row naming the error. Between the nodes
+# `model.membrane.chart.interpolate` answers in milliseconds, with a stated error: the
+# largest difference between interpolated and direct solves at holdout points off the nodes
+# (`chart.<level>.holdouts`), times `chart.safety_factor` (the holdouts sample the chart, they
+# do not bound it), plus the largest solve error of the nodes. Measured at the holdouts, the
+# correction is off by at most {glue:text}`chart_max_abs_error` (relative
+# {glue:text}`chart_max_relative_error`, median {glue:text}`chart_median_relative_error`),
+# and the stated error of ν_F is {glue:text}`chart_stated_error` at most over the arcs.
+# Over the chart the correction falls to {glue:text}`chart_min_correction` (the smallest R,
+# the largest β: the weight carries part of the tension), while curvature moves it from the
+# cylinder's by at most {glue:text}`chart_curvature_shift`.
+
+# %%
+error_table = RESULTS / "chart" / "interpolation_error.csv"
+if error_table.exists():
+    from figures.chart import draw as draw_chart  # noqa: E402
+    from model.membrane.chart import Chart, interpolate, read  # noqa: E402
+
+    errors = pd.read_csv(error_table)
+    charts = [Chart(read(RESULTS / "chart" / f"arc{arc:g}.csv"), row.stated_error_nu_F)
+              for arc, row in zip(errors["arc_deg"], errors.itertuples(), strict=True)]
+    glue_figure("chart", draw_chart(charts))
+    print(errors.to_string(index=False, float_format=lambda v: f"{v:.3g}"), "\n")
+    for name in ("max_abs_error", "max_relative_error", "median_relative_error"):
+        glue(f"chart_{name}", f"{errors[name].max():.2g}", display=False)
+    glue("chart_stated_error", f"{errors['stated_error_nu_F'].max():.2g}", display=False)
+    nodes = pd.concat([c.nodes for c in charts], ignore_index=True)
+    done = nodes[nodes["status"] == "result"].astype({"correction": float})
+    glue("chart_min_correction", f"{done['correction'].min():.2f}", display=False)
+    cylinder = done[done["c"] == 0].set_index(["arc_deg", "ratio", "beta"])["correction"]
+    shift = (done.set_index(["arc_deg", "ratio", "beta"])["correction"] - cylinder).abs()
+    glue("chart_curvature_shift", f"{shift.max():.2g}", display=False)
+    refused = nodes[nodes["status"] != "result"]
+    print(f"nodes: {sum(len(c.nodes) for c in charts)}, refused: {len(refused)}")
+    beta = scene.rho * scene.g * scene.r0 / scene.tau0  # the baseline's weight parameter
+    for ch in charts:
+        for c in sorted(ch.nodes["c"].astype(float).unique()):
+            value, bound = interpolate(ch, scene.tau_max / scene.tau0, beta, c)
+            print(f"theta = {ch.arc_deg:g} deg, R = {scene.tau_max / scene.tau0:g}, "
+                  f"beta = {beta:.4g}, c = {c:g}: nu_F / mu_capstan = {value:.4f} ± {bound:.1g}")
+else:
+    print(f"({error_table} not found: run `snakemake --cores 2 chart`)")
+
+# %% [markdown]
+# ```{glue:figure} chart
+# **Correction chart.** ν_F / μ_capstan against the tension ratio R, one curve per weight
+# parameter β (interpolated, the band its stated error; the nodes as points), one panel per
+# curvature c and arc of contact θ.
+# ```
