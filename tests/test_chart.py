@@ -6,6 +6,7 @@ one piece, and bad queries and refused nodes are named, never NaN."""
 import json
 import math
 import time
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -20,6 +21,7 @@ from model.membrane.belt import belt_nu_F
 from model.membrane.products import answer
 
 ARC = 90.0
+REFERENCE = Path(__file__).parent / "reference" / "chart"
 # off the nodes (R in {1.2, 1.6, 2}, beta in {0, 0.1}, c in {0, 0.1}) and off the holdouts
 # (R = 1.4, 1.8 at beta = c = 0.05), inside every cell of the chart
 PROBES = [(1.3, 0.03, 0.02), (1.5, 0.08, 0.09), (1.7, 0.02, 0.07), (1.95, 0.09, 0.03)]
@@ -143,3 +145,22 @@ def test_refused_nodes_are_rows_with_their_error_and_no_value(cfg):
     assert (table.drop(bad.index)["status"] == "result").all()
     with pytest.raises(InadmissibleScene, match="InadmissibleScene"):
         chart.interpolate(chart.Chart(table, 0.0), 1.1, 0.05, 0.05)
+
+
+def test_figure_is_the_same_bytes_on_every_run_with_a_panel_per_arc_and_c(tmp_path):
+    """Drawn from the reference copies as rule chart_figure does (one CSV per arc)."""
+    from figures.chart import draw, main
+
+    reference = chart.read(REFERENCE / "nodes.csv")
+    paths = []
+    for arc, part in reference.groupby("arc_deg", sort=False):
+        paths.append(str(tmp_path / f"arc{chart.arc_name(arc)}.csv"))
+        part.to_csv(paths[-1], index=False)
+    error = str(REFERENCE / "interpolation_error.csv")
+    for out in ("a", "b"):
+        assert main([error, *paths, "--out", str(tmp_path / f"{out}.pdf"),
+                     str(tmp_path / f"{out}.png")]) == 0  # fmt: skip
+    first = (tmp_path / "a.pdf").read_bytes()
+    assert b"/CreationDate" not in first and first == (tmp_path / "b.pdf").read_bytes()
+    fig = draw([chart.Chart(chart.read(p), 0.0) for p in paths])
+    assert len(fig.axes) == len(paths) * reference["c"].nunique()
