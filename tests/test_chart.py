@@ -164,3 +164,12 @@ def test_figure_is_the_same_bytes_on_every_run_with_a_panel_per_arc_and_c(tmp_pa
     assert b"/CreationDate" not in first and first == (tmp_path / "b.pdf").read_bytes()
     fig = draw([chart.Chart(chart.read(p), 0.0) for p in paths])
     assert len(fig.axes) == len(paths) * reference["c"].nunique()
+
+
+@pytest.mark.parametrize(("holdout", "words"), [([1.6, 0.1, 0.1], "is a node of the chart"),
+                                                ([2.5, 0.05, 0.05], "ratio R = 2.5")])
+def test_a_holdout_on_a_node_or_outside_the_chart_is_refused(cfg, nodes, holdout, words):
+    bad = {**cfg, "chart": {**cfg["chart"], "coarse": {**cfg["chart"]["coarse"],
+                                                       "holdouts": [holdout]}}}  # fmt: skip
+    with pytest.raises(ParameterError, match=words):
+        chart.interpolation_error(bad, {ARC: nodes})

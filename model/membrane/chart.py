@@ -251,25 +251,33 @@ def interpolation_error(cfg: dict, charts: dict[float, pd.DataFrame]) -> pd.Data
     holdouts against direct solves (absolute and relative: max and median), the largest
     difference in ν_F, the chart's largest solve error and the stated error of ν_F,
     ``safety_factor`` × the largest difference + the largest solve error. A holdout whose
-    direct solve or interpolation is refused is counted in ``holdouts`` only."""
+    direct solve or interpolation is refused by the model is counted in ``holdouts`` only; one
+    on a node or outside the chart is a ParameterError."""
     safety, holdouts, rows = cfg["chart"]["safety_factor"], level(cfg)["holdouts"], []
-    plan = chart_plan(cfg)
+    plan, node_set = chart_plan(cfg), set(nodes(cfg))
+    where = f"chart.{cfg['chart']['level']}.holdouts"
     for arc_deg in cfg["chart"]["arcs_deg"]:
         table = charts[arc_deg]
         on = Chart(table, 0.0)
         gaps, mus, directs = [], [], []
         for R, beta, c in holdouts:
+            if (R, beta, c) in node_set:
+                raise ParameterError(f"{where}: ({R:g}, {beta:g}, {c:g}) is a node of the "
+                                     "chart; a holdout must lie off the nodes")  # fmt: skip
             outcome, direct = _solve(chart_scene(R, beta, c, math.radians(arc_deg), cfg), plan)
-            if outcome == "traceback":
+            if outcome in ("traceback", "ParameterError"):
                 raise direct
-            got = attempt("holdout", _nu_F, on, R, beta, c)
-            if outcome == "result" and got[0] == "result":
-                gaps.append(abs(got[1] - direct.nu_F))
+            try:
+                interpolated = _nu_F(on, R, beta, c)
+            except InadmissibleScene:  # a node it needs was refused: not compared
+                continue
+            if outcome == "result":
+                gaps.append(abs(interpolated - direct.nu_F))
                 mus.append(mu_capstan(R, arc_deg))
                 directs.append(direct.nu_F)
         if not gaps:
-            raise ParameterError(f"chart.{cfg['chart']['level']}.holdouts: none gives a value "
-                                 f"to compare at arc {arc_deg:g}")  # fmt: skip
+            raise ParameterError(f"{where}: none gives a value to compare at arc "
+                                 f"{arc_deg:g}")  # fmt: skip
         gap, absolute = np.array(gaps), np.array(gaps) / np.array(mus)
         relative = gap / np.abs(directs)  # of the correction as of nu_F: the same mu divides
         solve_error = _max_solve_error(table)
