@@ -44,7 +44,8 @@ def test_whole_dag_builds():
     planned = planned_rules(ROOT, "--forceall")
     assert {"foundation_data", "foundation_data_a0", "foundation_grid_study", "job_config",
             "membrane_data", "experiment_data", "figure", "notebook",
-            "work_precision_data", "forensics_data"} <= planned, planned  # fmt: skip
+            "work_precision_data", "forensics_data", "chart_chunk", "chart_merge",
+            "chart_error", "chart_figure"} <= planned, planned  # fmt: skip
 
 
 def test_second_run_has_nothing_to_do(workdir):

@@ -33,6 +33,7 @@ fi
     fi
     status=0
     wait "$pid" || status=$?
-    echo "$status" > "$queue/$id.exit"
+    echo "$status" > "$queue/$id.exit.tmp"
+    mv "$queue/$id.exit.tmp" "$queue/$id.exit"  # whole, for status.sh to read
 ) > /dev/null 2>&1 &
 echo "$id"
