@@ -273,10 +273,11 @@ chart:
   safety_factor: 2.0      # stated error of nu_F: this x the largest holdout difference + the
                           # largest solve error of the nodes (holdouts sample, not bound, it)
   numerics:               # overrides of membrane.numerics for the chart's solves: the grid
-    max_refinements: 0    # sequence only (Richardson error <= 5.2e-4 measured on the coarse
-                          # chart, against 1.2e-3 interpolation error; 1/3 of the cost)
+    max_refinements: 0    # sequence only (Richardson error <= 5.9e-4 measured on the coarse
+                          # chart, against 1.2e-3 - 1.8e-3 interpolated; 1/3 of the cost)
   coarse:                 # 48 nodes per arc, 32 of them 2-D solves (c != 0; 0.5-1 s each)
-    ratio: [1.2, 1.5, 2.0, 3.0]     # R; R > 1 + beta sin(theta) (friction carries the rest)
+    ratio: [1.2, 1.5, 2.0, 3.0]     # R > 1 + beta sin(theta), else the weight alone carries
+                                    # the tension (InadmissibleScene, and so the queries near)
     beta: [0.0, 0.05, 0.1, 0.15]    # 0.098 is the paper's scene (rho = 0.01, g = 9.81)
     c: [-0.1, 0.0, 0.1]
     chunk_size: 8         # nodes per job (results/chart/chunks/arc<deg>_<i>.csv)
@@ -286,13 +287,13 @@ chart:
       - [2.5, 0.075, -0.05]
       - [1.75, 0.025, 0.05]
   full:                   # 192 nodes per arc, 160 2-D solves
-    ratio: [1.1, 1.2, 1.35, 1.5, 1.75, 2.0, 2.5, 3.0]
+    ratio: [1.2, 1.3, 1.4, 1.5, 1.75, 2.0, 2.5, 3.0]
     beta: [0.0, 0.05, 0.1, 0.15]
     c: [-0.1, -0.05, 0.0, 0.05, 0.1, 0.15]
     chunk_size: 8
     holdouts:
-      - [1.15, 0.025, -0.075]
-      - [1.4, 0.125, 0.025]
+      - [1.25, 0.025, -0.075]
+      - [1.45, 0.125, 0.025]
       - [2.25, 0.075, -0.025]
       - [1.6, 0.025, 0.125]
       - [2.75, 0.125, 0.075]

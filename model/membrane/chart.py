@@ -7,8 +7,8 @@ a fabric of weight β reads off how far the capstan μ is from the membrane's ν
 In the paper's non-dimensional variables a scene of the chart is τ₀ = r₀ = 1, τ_max = R,
 ϱ = β/g (`chart_scene`); E, ν, V, l and g are ``membrane.scene``'s, the numerics
 ``membrane.numerics``'s with ``chart.numerics`` (by default no refinement beyond the grid
-sequence: its Richardson error, which the stated error includes, is at most a fifth of the
-interpolation error, at a third of the cost). Each node is solved from scratch by
+sequence: its Richardson error, which the stated error includes, measured at a third of the
+interpolation error or less, at a third of the cost). Each node is solved from scratch by
 `model.membrane.products.answer` (the belt equation at c = 0, the 2-D solver with its
 Richardson error elsewhere), so a chart cut into chunks (``chunk_size`` nodes, one workflow
 job each) merges into exactly the table computed in one piece. A node ends as a result or as
