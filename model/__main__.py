@@ -8,7 +8,8 @@ in common (e.g. Figures 9 and 10 solve the same scenes;
 `model.foundation.contact.solve_scene` memoises them). Every product is computed before any
 file is written. ``python -m model list`` names every product and the config entries it reads;
 ``python -m model json IN.csv OUT.json`` rewrites a product's CSV as one JSON object keyed by
-its first column (results/values.json).
+its first column (results/values.json). ``python -m model infer ...`` gives the coefficient of
+friction one rig measurement implies (`model.experiment.infer`; ``python -m model infer -h``).
 
 The configuration is checked against config/schema.yaml before any work (`model.core.config`).
 Exit status, with one line on standard error and nothing written: 2 for bad input (a
@@ -19,6 +20,7 @@ Progress: one timestamped line per scene or grid solved (logging, to standard er
 
 import argparse
 import logging
+import math
 import sys
 import time
 
@@ -49,6 +51,7 @@ def main(argv: list[str] | None = None) -> int:
     source.add_argument("--config", default="config/config.yaml",
                         help="YAML or JSON configuration (default %(default)s)")
     source.add_argument("--config-json", help="configuration sections as JSON text")
+    add_infer_parser(sub)
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, stream=sys.stderr,
                         format="%(asctime)s %(name)s: %(message)s", datefmt="%H:%M:%S")
@@ -61,25 +64,135 @@ def main(argv: list[str] | None = None) -> int:
         write_json(pd.read_csv(args.source), args.target)
         return 0
 
+    if args.command == "infer":
+        return guarded(run_infer, args)
     if len(args.out) != len(args.name):
         parser.error(f"{len(args.name)} products but {len(args.out)} --out files")
-    try:
-        if args.config_json is not None:
-            config = configuration.load(text=args.config_json)
-        else:
-            config = configuration.load(args.config)
-        tables = []
-        for name in args.name:
-            start = time.perf_counter()
-            log.info("computing %s", name)
-            tables.append(compute(name, config))
-            log.info("computed %s in %.2f s", name, time.perf_counter() - start)
-    except (ParameterError, InadmissibleScene, ConvergenceError) as err:
-        print(f"[model] error: {err}", file=sys.stderr)
-        return next(code for cls, code in EXIT.items() if isinstance(err, cls))
+    tables = []
+    status = guarded(compute_all, args, tables)
+    if status:
+        return status
     for out, table in zip(args.out, tables, strict=True):
         write_csv(table, out)
         log.info("wrote %s (%d rows)", out, len(table))
+    return 0
+
+
+def guarded(function, *args) -> int:
+    """``function(*args)``'s status, or the EXIT status of the model error it raised, with
+    one line on standard error."""
+    try:
+        return function(*args)
+    except (ParameterError, InadmissibleScene, ConvergenceError) as err:
+        print(f"[model] error: {err}", file=sys.stderr)
+        return next(code for cls, code in EXIT.items() if isinstance(err, cls))
+
+
+def compute_all(args, tables: list) -> int:
+    if args.config_json is not None:
+        config = configuration.load(text=args.config_json)
+    else:
+        config = configuration.load(args.config)
+    for name in args.name:
+        start = time.perf_counter()
+        log.info("computing %s", name)
+        tables.append(compute(name, config))
+        log.info("computed %s in %.2f s", name, time.perf_counter() - start)
+    return 0
+
+
+def add_infer_parser(sub) -> None:
+    """``infer``: every number is read as text and checked by `model.experiment.rig`, so that
+    bad input is one line naming the option (exit 2)."""
+    p = sub.add_parser("infer", help="nu_F of one capstan-rig measurement (SI units)",
+                       description=INFER_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
+    t0 = p.add_mutually_exclusive_group(required=True)
+    t0.add_argument("--t0", help="hanging tension T0 (N)")
+    t0.add_argument("--mass-g", help="applied mass (g): T0 = m g_n")
+    tmax = p.add_mutually_exclusive_group(required=True)
+    tmax.add_argument("--tmax", nargs="+", help="T_max of each repeat (N)")
+    tmax.add_argument("--tmax-g", nargs="+", help="T_max of each repeat (gram-force)")
+    p.add_argument("--arc-deg", default="90", help="arc of contact theta (deg, default 90)")
+    p.add_argument("--width", required=True, help="strip width w (m; or 3cm, 30mm)")
+    p.add_argument("--density-gsm", required=True, help="fabric areal density (g/m^2)")
+    p.add_argument("--radius", required=True, help="cylinder radius r0 (m; or cm, mm)")
+    p.add_argument("--curvature", default="0", help="lateral curvature c (m; or cm, mm; "
+                   "default 0): phi = r0 - 16 c (x1/w - 1/2)^4; the membrane model if not 0")
+    p.add_argument("--speed", default="0", help="pulling speed V (m/s, default 0)")
+    p.add_argument("--2d", dest="force_2d", action="store_true",
+                   help="the 2-D membrane model too (at c = 0 its 2-D solve, not the belt)")
+    p.add_argument("--level", default="0.95", help="bootstrap interval level (default 0.95)")
+    p.add_argument("--resamples", default="2000", help="bootstrap resamples (default 2000)")
+    p.add_argument("--seed", default="0", help="bootstrap seed (default 0)")
+    p.add_argument("--config", default="config/config.yaml",
+                   help="its membrane section: E, nu, g and numerics (default %(default)s)")
+    p.add_argument("--json", help="write the result as JSON to this file (- for stdout)")
+
+
+INFER_HELP = """nu_F of one capstan-rig measurement by the capstan equation (1), the belt
+equation with the fabric's weight, and (c != 0 or --2d) the 2-D membrane model (Section 2.3):
+the mean over the T_max repeats, its standard error and a seeded bootstrap interval.
+
+  python -m model infer --mass-g 10 --tmax-g 16 15 15 15 16 --arc-deg 63.5 \\
+      --width 30mm --density-gsm 50 --radius 5cm
+"""
+
+
+def run_infer(args) -> int:
+    import json
+
+    from model.core.validation import require_finite, require_in_open_interval
+    from model.experiment import infer, rig
+
+    def number(flag, text):
+        return require_finite(flag, text)
+
+    if args.mass_g is not None:
+        if not number("--mass-g", args.mass_g) > 0:
+            raise ParameterError(f"--mass-g = {args.mass_g}: the applied mass must be positive")
+        t0 = rig.gram_force(float(args.mass_g))
+    else:
+        t0 = number("--t0", args.t0)
+    if args.tmax_g is not None:
+        tmax = tuple(rig.gram_force(number("--tmax-g", t)) for t in args.tmax_g)
+    else:
+        tmax = tuple(number("--tmax", t) for t in args.tmax)
+    measurement = rig.Measurement(
+        t0=t0, tmax=tmax, arc=math.radians(number("--arc-deg", args.arc_deg)),
+        width=rig.length("--width", args.width),
+        density=number("--density-gsm", args.density_gsm) * 1e-3,
+        r0=rig.length("--radius", args.radius), c=rig.length("--curvature", args.curvature),
+        V=number("--speed", args.speed)).check()
+    level = require_in_open_interval("--level", args.level, 0.0, 1.0)
+    resamples = int(require_in_open_interval("--resamples", args.resamples, 0, math.inf))
+    seed = int(require_in_open_interval("--seed", args.seed, -1, math.inf))
+    methods = ["capstan", "belt"]
+    material = plan = None
+    if args.force_2d or measurement.c != 0:
+        from model.membrane.products import plan_from
+
+        config = configuration.load(args.config)
+        material, plan = config["membrane"]["scene"], plan_from(config)
+        methods.append("membrane")
+    estimates = infer.infer(measurement, methods, material, plan, args.force_2d, level,
+                            resamples, seed)
+    notes = infer.assumptions(methods, material)
+    table = infer.report(measurement, estimates, level) + "".join(f"\nassumed: {a}" for a in notes)
+    print(table, file=sys.stderr if args.json == "-" else sys.stdout)
+    if args.json:
+        result = {"inputs": {"T0_N": t0, "T_max_N": list(tmax), "arc_rad": measurement.arc,
+                             "width_m": measurement.width, "density_kg_m2": measurement.density,
+                             "r0_m": measurement.r0, "c_m": measurement.c,
+                             "V_m_s": measurement.V},
+                  "nondimensional": infer.nondimensional(measurement), "assumptions": notes,
+                  "bootstrap": {"level": level, "resamples": resamples, "seed": seed},
+                  "methods": {k: e.as_dict() for k, e in estimates.items()}}
+        text = json.dumps(result, indent=2)
+        if args.json == "-":
+            print(text)
+        else:
+            with open(args.json, "w") as f:
+                print(text, file=f)
     return 0
 
 

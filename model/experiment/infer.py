@@ -1,0 +1,176 @@
+"""Section 2.1 read through Section 2.3: the coefficient of friction a rig measurement implies.
+
+Three readings of one measurement (`model.experiment.rig.Measurement`, SI units), each giving
+ν_F per T_max repeat:
+
+- ``capstan``: eq. (1), ν_F = ln(T_max/T_0)/θ;
+- ``belt``: the belt equation of Section 2 (`model.membrane.belt`) over the arc θ,
+  dT/dθ = ν_F (T + β cos θ − β Fr²) − β sin θ, T(−π/2) = 1, T(−π/2 + θ) = T_max/T_0, in the
+  non-dimensional form of `model.experiment.rig` (β = ϱ_A g r_0 w/T_0, Fr = V/√(g r_0)). At
+  ϱ_A = 0 it is dT/dθ = ν_F T, the capstan equation, and is answered by eq. (1) itself;
+- ``membrane``: the 2-D membrane model of Section 2.3 on the surface φ = r_0 − 16c(x¹/l − ½)⁴,
+  l = w, by `model.membrane.products.answer` (the belt equation at c = 0 unless asked for the
+  2-D solve), with its Richardson error. The fabric's E and ν are not measured: the
+  configuration's ``membrane.scene`` values are assumed (Section 2.3 finds ν_F insensitive to
+  them), with its gravity g_s (ϱ = β/g_s, V = Fr √g_s).
+
+Each method reports the mean over repeats, its standard error, and a percentile bootstrap
+interval of the mean (one seeded set of resamples of the repeats, shared by the methods).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from model.experiment.capstan import capstan_mu
+from model.experiment.rig import G_N, Measurement
+from model.membrane.belt import XTOL, belt_nu_F
+from model.membrane.products import GridResult, Plan, answer
+from model.membrane.scene import Scene
+
+METHODS = ("capstan", "belt", "membrane")
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """ν_F of one method: per reading (with its numerical error), their mean, standard error
+    and bootstrap interval (None with one reading), and the time the readings took."""
+
+    method: str
+    values: tuple[float, ...]
+    errors: tuple[float, ...]
+    mean: float
+    se: float | None
+    interval: tuple[float, float] | None
+    seconds: float
+
+    def as_dict(self) -> dict:
+        return {"nu_F": self.mean, "se": self.se,
+                "ci_low": None if self.interval is None else self.interval[0],
+                "ci_high": None if self.interval is None else self.interval[1],
+                "n": len(self.values), "values": list(self.values),
+                "errors": list(self.errors), "seconds": self.seconds}  # fmt: skip
+
+
+def capstan_values(m: Measurement) -> tuple[np.ndarray, np.ndarray]:
+    """ν_F = ln(T_max/T_0)/θ per reading (eq. (1)); exact."""
+    return capstan_mu(m.ratio, m.arc), np.zeros(len(m.tmax))
+
+
+def belt_values(m: Measurement) -> tuple[np.ndarray, np.ndarray]:
+    """ν_F of the belt equation per reading, in units with g = 1 (ϱ = β, V = Fr); ϱ_A = 0 is
+    the capstan equation (1). Errors: the root-find's tolerance."""
+    if m.density == 0:
+        return capstan_values(m)
+    values = [belt_nu_F(t, 1.0, 1.0, m.beta, 1.0, m.froude, arc=m.arc) for t in m.ratio]
+    return np.array(values), np.full(len(values), XTOL)
+
+
+def scene(m: Measurement, k: int, material: dict) -> Scene:
+    """The membrane Scene of reading ``k``: E, ν and g of ``material`` (membrane.scene)."""
+    return Scene(E=material["E"], nu=material["nu"],
+                 **m.scene_parameters(k, material["g"])).check()  # fmt: skip
+
+
+def nu_F_2d(scene: Scene, plan: Plan, seeds=()) -> GridResult:
+    """ν_F of one non-dimensional scene with its error: the single place the membrane model is
+    asked (a precomputed chart can answer here instead)."""
+    return answer(scene, plan, seeds)
+
+
+def membrane_values(m: Measurement, material: dict, plan: Plan,
+                    force_2d: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """ν_F of the membrane model per reading, each seeded by the previous reading's solution;
+    ``force_2d``: the 2-D solve at c = 0 too, not the belt equation it reduces to."""
+    if force_2d:
+        plan = replace(plan, belt_at_c0=False)
+    values, errors, seeds = [], [], ()
+    for k in range(len(m.tmax)):
+        r = nu_F_2d(scene(m, k, material), plan, seeds)
+        values.append(r.nu_F)
+        errors.append(r.nu_F_error)
+        seeds = r.solutions
+    return np.array(values), np.array(errors)
+
+
+def standard_error(values) -> float | None:
+    """s/√n of the readings (None for one reading)."""
+    values = np.asarray(values, dtype=float)
+    return float(values.std(ddof=1) / math.sqrt(len(values))) if len(values) > 1 else None
+
+
+def resample(n: int, resamples: int, seed: int) -> np.ndarray:
+    """Indices (resamples × n) of bootstrap resamples of n repeats, from ``seed``."""
+    return np.random.default_rng(seed).integers(0, n, size=(resamples, n))
+
+
+def summarise(method: str, values, errors, indices, level: float, seconds: float) -> Estimate:
+    """Mean, standard error and the ``level`` percentile interval of the bootstrap means."""
+    values = np.asarray(values, dtype=float)
+    interval = None
+    if len(values) > 1:
+        means = values[indices].mean(axis=1)
+        tail = 100 * (1 - level) / 2
+        interval = tuple(float(q) for q in np.percentile(means, [tail, 100 - tail]))
+    return Estimate(method, tuple(map(float, values)), tuple(map(float, errors)),
+                    float(values.mean()), standard_error(values), interval, seconds)
+
+
+def infer(m: Measurement, methods=("capstan", "belt"), material: dict | None = None,
+          plan: Plan | None = None, force_2d: bool = False, level: float = 0.95,
+          resamples: int = 2000, seed: int = 0) -> dict[str, Estimate]:
+    """ν_F of measurement ``m`` by each of ``methods`` (`METHODS`); ``material`` (E, ν, g of
+    membrane.scene) and ``plan`` (`model.membrane.products.plan_from`) for ``membrane``."""
+    m = m.check()
+    indices = resample(len(m.tmax), resamples, seed)
+    out = {}
+    for method in methods:
+        start = time.perf_counter()
+        if method == "capstan":
+            values, errors = capstan_values(m)
+        elif method == "belt":
+            values, errors = belt_values(m)
+        else:
+            values, errors = membrane_values(m, material, plan, force_2d)
+        out[method] = summarise(method, values, errors, indices, level,
+                                time.perf_counter() - start)
+    return out
+
+
+def nondimensional(m: Measurement) -> dict:
+    """The non-dimensional parameters of ``m`` (`model.experiment.rig`)."""
+    return {"tau_max": [float(t) for t in m.ratio], "beta": m.beta, "froude": m.froude,
+            "inertia": m.beta * m.froude**2, "l": m.width / m.r0, "c": m.c / m.r0,
+            "arc": m.arc}  # fmt: skip
+
+
+def assumptions(methods, material: dict | None) -> list[str]:
+    """What the answer assumes beyond the measurement, in words."""
+    out = [f"gram-force and the fabric's weight with standard gravity g = {G_N} m/s^2",
+           "belt and membrane: the weight of the fabric on the arc of contact only (not of the "
+           "hanging strip), the strip leaving the hanging side vertically"]
+    if "membrane" in methods:
+        out.append(f"membrane: E = {material['E']:g} and nu = {material['nu']:g} (per unit "
+                   "tau0) from the configuration's membrane.scene, not measured; Section 2.3 "
+                   "finds nu_F insensitive to them")
+    return out
+
+
+def report(m: Measurement, estimates: dict[str, Estimate], level: float) -> str:
+    """The estimates as a text table, after the non-dimensional parameters."""
+    nd = nondimensional(m)
+    lines = [f"tau_max = T_max/T0: {', '.join(f'{t:.6g}' for t in nd['tau_max'])}",
+             f"beta = rho_A g r0 w/T0 = {nd['beta']:.6g}, rho_A V^2 w/T0 = {nd['inertia']:.3g}, "
+             f"l = w/r0 = {nd['l']:.6g}, c/r0 = {nd['c']:.6g}, arc = {nd['arc']:.6g} rad",
+             f"{'method':<10}{'nu_F':>12}{'SE':>12}{f'{level:.0%} interval':>26}{'n':>4}"
+             f"{'num. error':>12}{'time (s)':>10}"]  # fmt: skip
+    for e in estimates.values():
+        se = "-" if e.se is None else f"{e.se:.6f}"
+        ci = "-" if e.interval is None else f"[{e.interval[0]:.6f}, {e.interval[1]:.6f}]"
+        lines.append(f"{e.method:<10}{e.mean:>12.6f}{se:>12}{ci:>26}{len(e.values):>4}"
+                     f"{max(e.errors):>12.1e}{e.seconds:>10.3f}")  # fmt: skip
+    return "\n".join(lines)
