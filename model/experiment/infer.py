@@ -84,17 +84,18 @@ def nu_F_2d(scene: Scene, plan: Plan, seeds=()) -> GridResult:
 
 def membrane_values(m: Measurement, material: dict, plan: Plan,
                     force_2d: bool = False) -> tuple[np.ndarray, np.ndarray]:
-    """ν_F of the membrane model per reading, each seeded by the previous reading's solution;
-    ``force_2d``: the 2-D solve at c = 0 too, not the belt equation it reduces to."""
+    """ν_F of the membrane model per reading, each distinct T_max/T_0 solved once, seeded by
+    the previous one's solution; ``force_2d``: the 2-D solve at c = 0 too, not the belt
+    equation it reduces to."""
     if force_2d:
         plan = replace(plan, belt_at_c0=False)
-    values, errors, seeds = [], [], ()
-    for k in range(len(m.tmax)):
-        r = nu_F_2d(scene(m, k, material), plan, seeds)
-        values.append(r.nu_F)
-        errors.append(r.nu_F_error)
-        seeds = r.solutions
-    return np.array(values), np.array(errors)
+    solved, seeds = {}, ()
+    for k, ratio in enumerate(m.ratio):
+        if ratio not in solved:
+            solved[ratio] = nu_F_2d(scene(m, k, material), plan, seeds)
+            seeds = solved[ratio].solutions
+    results = [solved[ratio] for ratio in m.ratio]
+    return np.array([r.nu_F for r in results]), np.array([r.nu_F_error for r in results])
 
 
 def standard_error(values) -> float | None:

@@ -25,6 +25,7 @@ from model.core.validation import require_finite
 
 G_N = 9.80665  # standard gravity (m/s²): gram-force, and the weight of the fabric
 LENGTH_UNITS = {"m": 1.0, "cm": 1e-2, "mm": 1e-3}
+WORDS = {"width": "strip width w", "r0": "cylinder radius r0"}
 LENGTH = re.compile(r"\s*(?P<value>[^a-z\s]+)\s*(?P<unit>m|cm|mm)?\s*")
 
 
@@ -68,10 +69,11 @@ class Measurement:
                 raise ParameterError(f"T_max reading {k} = {t:.6g} N does not exceed T0 = "
                                      f"{self.t0:.6g} N: friction raises the tension")
         if not 0 < require_finite("arc", self.arc) <= math.pi:
-            raise ParameterError(f"arc = {self.arc} rad is outside (0, pi]")
+            raise ParameterError(f"arc = {math.degrees(self.arc):g} deg ({self.arc:.6g} rad) is "
+                                 "outside (0, 180] deg")
         for name in ("width", "r0"):
             if not require_finite(name, getattr(self, name)) > 0:
-                raise ParameterError(f"{name} = {getattr(self, name)} m must be positive")
+                raise ParameterError(f"{WORDS[name]} = {getattr(self, name)} m must be positive")
         if require_finite("density", self.density) < 0:
             raise ParameterError(f"density = {self.density * 1e3:g} g/m^2 must be non-negative")
         if not require_finite("curvature c", self.c) < self.r0:
