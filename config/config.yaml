@@ -5,6 +5,13 @@
 experiment:
   raw_data: data/table1_raw.csv   # raw repeats and the printed means of Table 1
   contact_angle_deg: 63.5         # theta = 127*pi/360 rad, the arm phantom's arc of contact
+  extended:                       # Table 1 read by the belt equation with the fabric's weight
+                                  # (results/table1_extended.csv). The source gives none of
+                                  # these: assumed, and the first two swept
+    densities_gsm: [10.0, 20.0, 30.0, 50.0, 75.0, 100.0]   # nonwoven areal densities
+    radii_m: [0.03, 0.04, 0.05, 0.06, 0.08]                # arm phantom radii
+    width_m: 0.03                 # the 30 mm strips of the forearm work (Section 1)
+    speed_m_s: 0.0                # not given; rho_A V^2 w/T0 <= 3.1e-4 for V <= 0.1 m/s here
 
 # Section 2.3: membrane dragged over the rigid surface of revolution; Figures 4-7.
 membrane:

@@ -169,6 +169,19 @@ properties:
       raw_data: {type: string, minLength: 1, description: "CSV of the raw repeats"}
       contact_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 360,
                           description: "arc of contact, degrees"}
+      extended:
+        description: "Table 1 under the belt equation with the fabric's weight: the assumed,
+          swept rig parameters the source does not give"
+        type: object
+        additionalProperties: false
+        required: [densities_gsm, radii_m, width_m, speed_m_s]
+        properties:
+          densities_gsm: {type: array, minItems: 1, items: {$ref: "#/$defs/non_negative"},
+                          description: "fabric areal densities (g/m^2)"}
+          radii_m: {type: array, minItems: 1, items: {$ref: "#/$defs/positive"},
+                    description: "cylinder radii (m)"}
+          width_m: {$ref: "#/$defs/positive", description: "strip width (m)"}
+          speed_m_s: {type: number, description: "pulling speed (m/s)"}
   membrane:
     description: Section 2.3, the membrane on a rigid surface of revolution (Figures 4-7).
     type: object

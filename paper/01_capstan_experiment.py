@@ -119,3 +119,109 @@ print(f"fitted capstan coefficient mu_bar = {mu_bar:.4f}; the per-mass means spa
 # from the step between the two lightest masses (the curve flattens above). Eq. (1), with one
 # $\mu$ for all masses, does not describe these data: this is the observation that motivates
 # the models of Sections 2–3.
+
+# %% [markdown]
+# (table1-extended)=
+# ## Can the fabric's weight explain the rise? Table 1 under the belt equation
+#
+# Eq. (1) ignores the strip's weight. Section 2's belt equation keeps it: a strip of areal
+# density $\varrho_A$ and width $w$ over a cylinder of radius $r_0$, from the hanging end
+# ($x^2 = -\pi/2$, tension $T_0 = m g$; the strip leaves the hanging side vertically) through
+# the arc $\theta$ to the pulled end,
+#
+# $$\frac{dT}{dx^2} = \nu_F\,(T + \varrho_A g r_0 w \cos x^2 - \varrho_A V^2 w)
+#   - \varrho_A g r_0 w \sin x^2, \qquad T(-\tfrac{\pi}{2}) = T_0,\quad
+#   T(-\tfrac{\pi}{2} + \theta) = T_{\max}.$$
+#
+# **Non-dimensional form** (the paper's, Section 2.3; `model/experiment/rig.py`): tension per
+# unit width $\tau = T/w$ scaled by $\tau_0 = T_0/w$ (so $\tau_0 = 1$ and
+# $\tau_{\max} = T_{\max}/T_0$), lengths by $r_0$ (so $r_0 = 1$, the width $l = w/r_0$, the
+# curvature $c/r_0$), the weight parameter $\beta = \varrho_A g r_0 w/T_0$ (the $\varrho g r_0$
+# of the belt equation; a membrane scene of gravity $g_s$ has $\varrho = \beta/g_s$) and the
+# inertia $\varrho_A V^2 w/T_0 = \beta\,\mathrm{Fr}^2$, $\mathrm{Fr} = V/\sqrt{g r_0}$ (the
+# scene's speed is $\mathrm{Fr}\sqrt{g_s}$). So a measurement enters through $T_{\max}/T_0$,
+# $\beta$, $\mathrm{Fr}$, $w/r_0$, $c/r_0$ and $\theta$ only; at $\varrho_A = 0$ the belt
+# equation is eq. (1). `python -m model infer` applies this to one measurement (README).
+#
+# The source gives neither the fabric's areal density nor the phantom's radius, so both are
+# assumed and swept (config `experiment.extended`): the densities, radii, strip width and
+# speed below. The width is the 30 mm of the strips of the forearm work the paper describes
+# (Section 1), assumed for the phantom too. Only the weight on the arc of contact is counted:
+# the hanging part of the strip, of unknown length, would add its weight to $T_0$ and lower
+# every coefficient further, most at the lightest mass.
+
+# %%
+from myst_nb import glue  # noqa: E402
+
+from figures.table1_extended import draw as draw_extended  # noqa: E402
+from model.experiment.extended import table1_extended  # noqa: E402
+
+extended = config["experiment"]["extended"]
+print(f"assumed: areal densities {extended['densities_gsm']} g/m^2, radii {extended['radii_m']} m, "
+      f"width {extended['width_m']} m, speed {extended['speed_m_s']} m/s")
+t1x = table1_extended(config)
+glue_figure("table1_extended", draw_extended(t1x))
+t1x.groupby("applied_mass_g")[["beta", "mu_capstan", "nu_F_belt", "relative_change"]].agg(
+    ["min", "max"])
+
+# %% [markdown]
+# ```{glue:figure} table1_extended
+# **Table 1 with the fabric's weight.** Left: the capstan $\mu$ (mean over the repeats, with
+# its standard error) and the belt-equation $\nu_F$ for each assumed density at the largest
+# assumed radius. Right: the relative change $\nu_F/\mu - 1$ of every row against $\beta$.
+# ```
+
+# %%
+light, heavy = t1x["applied_mass_g"].min(), t1x["applied_mass_g"].max()
+worst = t1x.loc[t1x["beta"].idxmax()]  # the lightest mass, heaviest fabric, largest radius
+
+
+def rise(table, column):
+    """The change of ``column`` from the lightest to the heaviest applied mass."""
+    by_mass = table.set_index("applied_mass_g")[column]
+    return by_mass[heavy] - by_mass[light]
+
+
+same_rig = t1x[(t1x["density_gsm"] == worst["density_gsm"])
+               & (t1x["radius_m"] == worst["radius_m"])]
+rise_capstan, rise_belt = rise(same_rig, "mu_capstan"), rise(same_rig, "nu_F_belt")
+heavy_rows = t1x[t1x["applied_mass_g"] == heavy]
+shift_light = worst["mu_capstan"] - worst["nu_F_belt"]
+# what the prose below says in words, checked on every rig swept: the weight lowers every
+# coefficient, and the corrected one rises with the mass by at least as much
+rigs = t1x.groupby(["density_gsm", "radius_m"])
+assert (t1x["relative_change"] < 0).all()
+assert all(rise(r, "nu_F_belt") >= rise(r, "mu_capstan") for _, r in rigs)
+for name, value in {
+    "ext_beta_min": f"{t1x['beta'].min():.2g}", "ext_beta_max": f"{t1x['beta'].max():.2g}",
+    "ext_change_min": f"{100 * t1x['relative_change'].abs().min():.2f} %",
+    "ext_change_max": f"{100 * t1x['relative_change'].abs().max():.1f} %",
+    "ext_change_heavy": f"{100 * heavy_rows['relative_change'].abs().max():.2f} %",
+    "ext_light": f"{light:g} g", "ext_heavy": f"{heavy:g} g",
+    "ext_worst_rig": f"{worst['density_gsm']:g} g/m² on a {100 * worst['radius_m']:g} cm radius",
+    "ext_shift_light": f"{shift_light:.3f}",
+    "ext_shift_sigmas": f"{shift_light / worst['mu_capstan_se']:.1f}",
+    "ext_rise_capstan": f"{rise_capstan:.3f}", "ext_rise_belt": f"{rise_belt:.3f}",
+    "ext_rise_more": f"{100 * (rise_belt / rise_capstan - 1):.0f} %",
+}.items():
+    glue(name, value, display=False)
+    print(f"{name}: {value}")
+
+# %% [markdown]
+# **How much of the rise of $\mu$ with applied mass can the fabric's weight explain? None.**
+# Over the assumed rigs ($\beta$ from {glue:text}`ext_beta_min` to
+# {glue:text}`ext_beta_max`) the weight lowers the coefficient the readings imply, and lowers
+# it most at the lightest mass ($\beta \propto 1/m$): so the corrected coefficient rises with
+# the applied mass more steeply than the capstan one, not less. With the heaviest fabric on
+# the largest radius ({glue:text}`ext_worst_rig`), the capstan $\mu$ rises by
+# {glue:text}`ext_rise_capstan` from {glue:text}`ext_light` to {glue:text}`ext_heavy` and the
+# belt $\nu_F$ by {glue:text}`ext_rise_belt`, {glue:text}`ext_rise_more` more.
+#
+# **Is Table 1's capstan $\mu$ over- or under-estimated?** Overestimated, as Section 2.3 finds
+# for any mass density: by {glue:text}`ext_change_min` to {glue:text}`ext_change_max` of
+# $\mu$ over the assumed densities and radii, at most {glue:text}`ext_change_heavy` at
+# {glue:text}`ext_heavy`. The largest shift, {glue:text}`ext_shift_light` at
+# {glue:text}`ext_light`, is {glue:text}`ext_shift_sigmas` standard errors of that mass's
+# mean over the repeats. These figures assume the areal densities and radii swept, the
+# 30 mm width, a strip leaving the hanging side vertically and the weight on the arc of
+# contact only; the hanging strip's weight, left out, would raise the overestimate.

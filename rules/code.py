@@ -35,6 +35,8 @@ SECTION_CODE = {
 }
 
 
+SECTION_CODE["experiment_extended"] = sorted({*SECTION_CODE["experiment"],
+                                              *SECTION_CODE["membrane"]})  # fmt: skip
 SECTION_CODE["forensics_membrane"] = sorted({
     *SECTION_CODE["membrane"], "model/core/parallel.py",
     *[f"model/generated/membrane_{m}_kinetic.py" for m in (

@@ -1,8 +1,11 @@
-# Section 2.1: Table 1 and Figure 3, from the raw tensometer readings.
+# Section 2.1: Table 1 and Figure 3, from the raw tensometer readings; Table 1 under the belt
+# equation with the fabric's weight (table1_extended, which imports the membrane code).
 
 EXPERIMENT_CODE = SECTION_CODE["experiment"]
 SECTION_2_1 = "Section 2.1: Table 1 and Figure 3"
-EXPERIMENT_PRODUCTS = ["table1", "figure3"]
+EXPERIMENT_PRODUCTS = ["table1", "figure3", "table1_extended"]
+EXPERIMENT_CODES = {"table1": EXPERIMENT_CODE, "figure3": EXPERIMENT_CODE,
+                    "table1_extended": SECTION_CODE["experiment_extended"]}
 for _name in EXPERIMENT_PRODUCTS:
     product_job(_name, [_name])
 
@@ -10,7 +13,7 @@ for _name in EXPERIMENT_PRODUCTS:
 rule experiment_data:
     input:
         raw=config["experiment"]["raw_data"],
-        code=EXPERIMENT_CODE,
+        code=lambda w: EXPERIMENT_CODES[w.name],
         cfg="results/config/{name}.json",
     output:
         report("results/{name}.csv", caption="report/experiment.rst", category=SECTION_2_1,
@@ -29,6 +32,8 @@ rule experiment_data:
 
 
 FIGURE_JOBS["figure3"] = Drawing("figure3", SECTION_2_1, None)
+FIGURE_JOBS["table1_extended"] = Drawing("table1_extended", SECTION_2_1, None)
 
 PAPER_OUTPUTS += [f"results/{n}.csv" for n in EXPERIMENT_PRODUCTS]
-PAPER_OUTPUTS += ["results/figure3.png", "results/figure3.pdf"]
+PAPER_OUTPUTS += [f"results/{n}.{ext}" for n in ("figure3", "table1_extended")
+                  for ext in ("png", "pdf")]

@@ -7,8 +7,9 @@
 NOTEBOOK_SECTIONS["01_capstan_experiment"] = ("experiment",)
 NOTEBOOK_INPUTS["01_capstan_experiment"] = [
     config["experiment"]["raw_data"],
-    *EXPERIMENT_CODE,
+    *SECTION_CODE["experiment_extended"],
     *figure_code("figure3"),
+    *figure_code("table1_extended"),
 ]
 NOTEBOOK_INPUTS["02_derivation_membrane"] = [
     f"derivations/{m}.py" for m in ("surface", "membrane", "belt", "jet")

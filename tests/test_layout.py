@@ -44,6 +44,7 @@ def test_model_modules_are_small():
 
 JOBS = {  # job: (product, the config sections it reads, its code list in rules/code.py)
     "experiment": ("table1", ("experiment",), "experiment"),
+    "experiment_extended": ("table1_extended", ("experiment",), "experiment_extended"),
     "membrane": ("figure6", ("membrane",), "membrane"),
     "foundation": ("figure8", ("foundation",), "foundation"),
     "forensics/membrane": ("forensics/membrane", ("membrane", "forensics"),

@@ -9,6 +9,7 @@ import pytest
 
 from model.core.errors import ParameterError
 from model.experiment.capstan import capstan_mu, capstan_ratio
+from model.experiment.extended import table1_extended
 from model.experiment.table1 import agrees_at_printed_precision, figure3_data, table1
 
 RAW = "data/table1_raw.csv"
@@ -89,3 +90,20 @@ def test_json_rewrite_is_keyed_by_the_first_column(tmp_path):
         "baseline": {"value": 0.19, "error": 1e-6},
         "capstan": {"value": 0.258, "error": 0.0},
     }
+
+
+def test_table1_extended_at_zero_density_is_table1_and_weight_lowers_nu_F():
+    """At ϱ_A = 0 the belt equation is eq. (1): relative change 0 exactly; with weight, ν_F is
+    below μ, by more for the lighter mass and the larger radius (β = ϱ_A g r0 w/T0)."""
+    cfg = config()
+    cfg["experiment"]["extended"] = {"densities_gsm": [0.0, 50.0], "radii_m": [0.03, 0.08],
+                                     "width_m": 0.03, "speed_m_s": 0.0}  # fmt: skip
+    t = table1_extended(cfg)
+    assert len(t) == 4 * 2 * 2
+    dry = t[t["density_gsm"] == 0]
+    assert (dry["relative_change"] == 0).all() and (dry["nu_F_belt"] == dry["mu_capstan"]).all()
+    wet = t[t["density_gsm"] == 50].set_index(["applied_mass_g", "radius_m"])["relative_change"]
+    assert (wet < 0).all()
+    assert wet[(10.0, 0.08)] < wet[(10.0, 0.03)] and wet[(10.0, 0.08)] < wet[(70.0, 0.08)]
+    per_repeat = [math.log(r / 10) / (127 * math.pi / 360) for r in (16, 15, 15, 15, 16)]
+    assert dry["mu_capstan"].iloc[0] == pytest.approx(sum(per_repeat) / 5, rel=1e-13)

@@ -50,6 +50,8 @@ PRODUCTS = {
                 "experiment.contact_angle_deg")),
         Product("figure3", "model.experiment.table1:figure3_data", ("experiment.raw_data",
                 "experiment.contact_angle_deg")),
+        Product("table1_extended", "model.experiment.extended:table1_extended", (
+                "experiment.raw_data", "experiment.contact_angle_deg", "experiment.extended")),
         *[Product(name, f"model.membrane.products:{name}", (*MEMBRANE_SCAN, f"membrane.{name}"))
           for name in ("figure4", "figure5", "figure6", "figure7", "sensitivity")],
         Product("values", "model.membrane.products:values", (*MEMBRANE_SCAN,

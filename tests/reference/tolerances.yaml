@@ -14,6 +14,18 @@ figure3:
   # As table1: ratios, logarithms and a mean of twenty numbers.
   default: {rtol: 1.0e-12, atol: 0.0}
 
+table1_extended:
+  # beta and mu_capstan (and its standard error) as table1: arithmetic and logarithms.
+  # nu_F_belt is a mean of Brent roots (xtol 1e-14, rtol 4 eps), each within
+  # 2 (1e-14 + 4 eps |nu_F|) < 2.5e-14 of the belt equation's root, wherever another libm's
+  # exp makes the iteration stop: atol 1e-13 for it and its standard error;
+  # relative_change = nu_F/mu - 1 with mu >= 0.38: 1e-13/0.38 < 3e-13, atol 5e-13.
+  default: {rtol: 1.0e-12, atol: 0.0}
+  columns:
+    nu_F_belt: {rtol: 0.0, atol: 1.0e-13}
+    nu_F_belt_se: {rtol: 0.0, atol: 1.0e-13}
+    relative_change: {rtol: 0.0, atol: 5.0e-13}
+
 # Section 2.3 membrane products. Each nu_F is Newton-converged to
 # |d nu_F| < 1e-11 (membrane.numerics.newton_tol) and recomputed on the same grids, so a rerun
 # differs only by the Newton tolerance and sparse-LU round-off (measured: < 1e-12 between
