@@ -145,8 +145,8 @@ print(f"fitted capstan coefficient mu_bar = {mu_bar:.4f}; the per-mass means spa
 #
 # The source gives neither the fabric's areal density nor the phantom's radius, so both are
 # assumed and swept (config `experiment.extended`): the densities, radii, strip width and
-# speed below. The width is the 30 mm of the strips of the forearm work the paper describes
-# (Section 1), assumed for the phantom too. Only the weight on the arc of contact is counted:
+# speed below. The strip width is assumed too ({glue:text}`ext_width`; the paper's strips for
+# the forearm work are 30 mm wide, Section 1). Only the weight on the arc of contact is counted:
 # the hanging part of the strip, of unknown length, would add its weight to $T_0$ and lower
 # every coefficient further, most at the lightest mass.
 
@@ -190,7 +190,7 @@ shift_light = worst["mu_capstan"] - worst["nu_F_belt"]
 # what the prose below says in words, checked on every rig swept: the weight lowers every
 # coefficient, and the corrected one rises with the mass by at least as much
 rigs = t1x.groupby(["density_gsm", "radius_m"])
-assert (t1x["relative_change"] < 0).all()
+assert (t1x.loc[t1x["density_gsm"] > 0, "relative_change"] < 0).all()
 assert all(rise(r, "nu_F_belt") >= rise(r, "mu_capstan") for _, r in rigs)
 for name, value in {
     "ext_beta_min": f"{t1x['beta'].min():.2g}", "ext_beta_max": f"{t1x['beta'].max():.2g}",
@@ -198,6 +198,7 @@ for name, value in {
     "ext_change_max": f"{100 * t1x['relative_change'].abs().max():.1f} %",
     "ext_change_heavy": f"{100 * heavy_rows['relative_change'].abs().max():.2f} %",
     "ext_light": f"{light:g} g", "ext_heavy": f"{heavy:g} g",
+    "ext_width": f"{1e3 * extended['width_m']:g} mm",
     "ext_worst_rig": f"{worst['density_gsm']:g} g/m² on a {100 * worst['radius_m']:g} cm radius",
     "ext_shift_light": f"{shift_light:.3f}",
     "ext_shift_sigmas": f"{shift_light / worst['mu_capstan_se']:.1f}",
@@ -223,5 +224,5 @@ for name, value in {
 # {glue:text}`ext_heavy`. The largest shift, {glue:text}`ext_shift_light` at
 # {glue:text}`ext_light`, is {glue:text}`ext_shift_sigmas` standard errors of that mass's
 # mean over the repeats. These figures assume the areal densities and radii swept, the
-# 30 mm width, a strip leaving the hanging side vertically and the weight on the arc of
-# contact only; the hanging strip's weight, left out, would raise the overestimate.
+# width {glue:text}`ext_width`, a strip leaving the hanging side vertically and the weight on
+# the arc of contact only; the hanging strip's weight, left out, would raise the overestimate.

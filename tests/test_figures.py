@@ -17,9 +17,9 @@ ROOT = Path(__file__).parents[1]
 REFERENCE = ROOT / "tests" / "reference"
 
 FIGURES = {  # figure -> config section of its scene
-    "figure3": None, "figure4": "membrane", "figure5": "membrane", "figure6": "membrane",
-    "figure7": "membrane", "sensitivity": "membrane", "figure8": "foundation",
-    "figure9": "foundation", "figure10": "foundation",
+    "figure3": None, "table1_extended": None, "figure4": "membrane", "figure5": "membrane",
+    "figure6": "membrane", "figure7": "membrane", "sensitivity": "membrane",
+    "figure8": "foundation", "figure9": "foundation", "figure10": "foundation",
 }  # fmt: skip
 
 
