@@ -141,11 +141,14 @@ the mean over the T_max repeats, its standard error and a seeded bootstrap inter
 def run_infer(args) -> int:
     import json
 
-    from model.core.validation import require_finite, require_in_open_interval
+    from model.core.validation import require_finite as number
+    from model.core.validation import require_in_open_interval
     from model.experiment import infer, rig
 
-    def number(flag, text):
-        return require_finite(flag, text)
+    def count(flag, text, least):
+        if not (text.strip().isdigit() and int(text) >= least):
+            raise ParameterError(f"{flag} = {text!r} must be an integer >= {least}")
+        return int(text)
 
     if args.mass_g is not None:
         if not number("--mass-g", args.mass_g) > 0:
@@ -164,8 +167,7 @@ def run_infer(args) -> int:
         r0=rig.length("--radius", args.radius), c=rig.length("--curvature", args.curvature),
         V=number("--speed", args.speed)).check()
     level = require_in_open_interval("--level", args.level, 0.0, 1.0)
-    resamples = int(require_in_open_interval("--resamples", args.resamples, 0, math.inf))
-    seed = int(require_in_open_interval("--seed", args.seed, -1, math.inf))
+    resamples, seed = count("--resamples", args.resamples, 1), count("--seed", args.seed, 0)
     methods = ["capstan", "belt"]
     material = plan = None
     if args.force_2d or measurement.c != 0:

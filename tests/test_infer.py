@@ -209,3 +209,15 @@ def test_one_reading_has_no_standard_error():
 def test_measurement_checks_its_own_parameters():
     with pytest.raises(ParameterError, match="T0"):
         Measurement(**{**MADE_UP.__dict__, "t0": 0.0}).check()
+
+
+@pytest.mark.parametrize("flag, text", [("--seed", "-1"), ("--seed", "1.5"),
+                                        ("--resamples", "0")])
+def test_bootstrap_options_are_counts(flag, text, tmp_path, capsys):
+    status, _, errors = cli_json([*TABLE1_10G, flag, text], tmp_path, capsys)
+    assert status == 2 and len(errors) == 1 and flag in errors[0], errors
+
+
+def test_an_unknown_method_is_refused():
+    with pytest.raises(ParameterError, match="not among"):
+        infer(MADE_UP, ("capstan", "chart"))

@@ -26,6 +26,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from model.core.errors import ParameterError
 from model.experiment.capstan import capstan_mu
 from model.experiment.rig import G_N, Measurement
 from model.membrane.belt import XTOL, belt_nu_F
@@ -127,16 +128,18 @@ def infer(m: Measurement, methods=("capstan", "belt"), material: dict | None = N
     """ν_F of measurement ``m`` by each of ``methods`` (`METHODS`); ``material`` (E, ν, g of
     membrane.scene) and ``plan`` (`model.membrane.products.plan_from`) for ``membrane``."""
     m = m.check()
+    readings = {"capstan": lambda: capstan_values(m), "belt": lambda: belt_values(m),
+                "membrane": lambda: membrane_values(m, material, plan, force_2d)}
+    unknown = [k for k in methods if k not in METHODS]
+    if unknown:
+        raise ParameterError(f"methods {unknown} not among {METHODS}")
+    if "membrane" in methods and (material is None or plan is None):
+        raise ParameterError("the membrane method needs the material and the plan")
     indices = resample(len(m.tmax), resamples, seed)
     out = {}
     for method in methods:
         start = time.perf_counter()
-        if method == "capstan":
-            values, errors = capstan_values(m)
-        elif method == "belt":
-            values, errors = belt_values(m)
-        else:
-            values, errors = membrane_values(m, material, plan, force_2d)
+        values, errors = readings[method]()
         out[method] = summarise(method, values, errors, indices, level,
                                 time.perf_counter() - start)
     return out
