@@ -5,8 +5,8 @@ Three readings of one measurement (`model.experiment.rig.Measurement`, SI units)
 
 - ``capstan``: eq. (1), ν_F = ln(T_max/T_0)/θ;
 - ``belt``: the belt equation of Section 2 (`model.membrane.belt`) over the arc θ,
-  dT/dθ = ν_F (T + β cos θ − β Fr²) − β sin θ, T(−π/2) = 1, T(−π/2 + θ) = T_max/T_0, in the
-  non-dimensional form of `model.experiment.rig` (β = ϱ_A g r_0 w/T_0, Fr = V/√(g r_0)). At
+  dT/dx² = ν_F (T + β cos x² − β Fr²) − β sin x², T(−π/2) = 1, T(−π/2 + θ) = T_max/T_0, in
+  the non-dimensional form of `model.experiment.rig` (β = ϱ_A g r_0 w/T_0, Fr = V/√(g r_0)). At
   ϱ_A = 0 it is dT/dθ = ν_F T, the capstan equation, and is answered by eq. (1) itself;
 - ``membrane``: the 2-D membrane model of Section 2.3 on the surface φ = r_0 − 16c(x¹/l − ½)⁴,
   l = w, by `model.membrane.products.answer` (the belt equation at c = 0 unless asked for the
@@ -14,8 +14,10 @@ Three readings of one measurement (`model.experiment.rig.Measurement`, SI units)
   configuration's ``membrane.scene`` values are assumed (Section 2.3 finds ν_F insensitive to
   them), with its gravity g_s (ϱ = β/g_s, V = Fr √g_s).
 
-Each method reports the mean over repeats, its standard error, and a percentile bootstrap
-interval of the mean (one seeded set of resamples of the repeats, shared by the methods).
+Each method reports the mean of the repeats' ν_F, its standard error, and a percentile
+bootstrap interval of the mean (one seeded set of resamples of the repeats, shared by the
+methods). Table 1's μ is eq. (1) on the mean reading instead: 1e-4 to 5e-4 above the mean of
+the repeats' μ for its four masses.
 """
 
 from __future__ import annotations
