@@ -31,6 +31,7 @@ import numpy as np
 from model.core.errors import ParameterError
 from model.experiment.capstan import capstan_mu
 from model.experiment.rig import G_N, Measurement
+from model.membrane.admissibility import admit_belt
 from model.membrane.belt import XTOL, belt_nu_F
 from model.membrane.products import GridResult, Plan, answer
 from model.membrane.scene import Scene
@@ -65,11 +66,18 @@ def capstan_values(m: Measurement) -> tuple[np.ndarray, np.ndarray]:
 
 
 def belt_values(m: Measurement) -> tuple[np.ndarray, np.ndarray]:
-    """ν_F of the belt equation per reading, in units with g = 1 (ϱ = β, V = Fr); ϱ_A = 0 is
-    the capstan equation (1). Errors: the root-find's tolerance."""
+    """ν_F of the belt equation per reading, in units with g = 1 (ϱ = β, V = Fr), each checked
+    as the membrane model's answers are (`admit_belt`: ν_F > 0 and the strip pressing on the
+    cylinder along the whole arc); ϱ_A = 0 is the capstan equation (1). Errors: the
+    root-find's tolerance."""
     if m.density == 0:
         return capstan_values(m)
-    values = [belt_nu_F(t, 1.0, 1.0, m.beta, 1.0, m.froude, arc=m.arc) for t in m.ratio]
+    values = []
+    for k, t in enumerate(m.ratio):
+        nu_F = belt_nu_F(t, 1.0, 1.0, m.beta, 1.0, m.froude, arc=m.arc)
+        admit_belt(Scene(**m.scene_parameters(k, 1.0)).check(), nu_F,
+                   f"belt equation, T_max reading {k + 1}")
+        values.append(nu_F)
     return np.array(values), np.full(len(values), XTOL)
 
 
