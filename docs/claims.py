@@ -1,4 +1,5 @@
-"""The paper's claims of Sections 2.1, 2.3 and 3.3, each judged against the workflow's results.
+"""The paper's claims of Sections 2.1, 2.3, 3.3 and 4 (the conclusions), each judged against the
+workflow's results.
 
 A ``Claim`` quotes the paper briefly and links the figure, the notebook section and the errata
 entry; its ``assess`` reads ``Results`` and returns an ``Outcome``: the reproduced value with
@@ -107,6 +108,18 @@ def figure3_rise(results: Results) -> Outcome:
     value = (f"slope of δτ against m: {with_error(slope * 1e3, stderr * 1e3)} per kg "
              f"({slope / stderr:.1f} standard errors); the mean ratio {trend(means)}")  # fmt: skip
     return Outcome(value, REPRODUCED if slope > 2 * stderr else NOT_REPRODUCED)
+
+
+def weight_overestimate(results: Results) -> Outcome:
+    """Table 1 read by the belt equation with the fabric's weight (assumed densities and
+    radii): the capstan μ overestimates ν_F where every relative change ν_F/μ − 1 < 0."""
+    t = results.table("table1_extended")
+    weighed = t[t["density_gsm"] > 0]
+    change = -100 * weighed["relative_change"]
+    value = (f"Table 1's μ above the belt ν_F by {span(change, lambda x: f'{x:.2g}')} % over "
+             f"{span(weighed['density_gsm'], parameter)} g/m² and "
+             f"{span(100 * weighed['radius_m'], parameter)} cm (assumed)")  # fmt: skip
+    return Outcome(value, REPRODUCED if (change > 0).all() else NOT_REPRODUCED)
 
 
 # --- Section 2.3 --------------------------------------------------------------------------
@@ -360,6 +373,10 @@ def foundation_claim(key: str, section: str, says: str, figure: str, quantity: s
 FIXED_CLAIMS = [
     Claim("figure3", "2.1", "“as the applied mass increases, the tension ratio increases also”",
           figure3_rise, "figure3", f"{M1}#figure3-rise", ERRATA_2_1),
+    Claim("weight_overestimate", "4", "“Even a remarkably small mass density of the fabric … "
+          "leads to the capstan model overestimating the actual coefficient of friction”, "
+          "read on Table 1", weight_overestimate, "table1_extended", f"{M1}#table1-extended",
+          ERRATA_2_1),
     Claim("baseline", "2.3", "“ν_F = 0.195 to three significant figures” (τ_max = 3/2, c = 0)",
           baseline, None, f"{M4}#values", ERRATA_2_3),
     Claim("capstan_limit", "2.3", "“As ρ → 0 the coefficient of friction obtained from "

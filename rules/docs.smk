@@ -14,11 +14,13 @@ SITE_CODE = [
 FRONT_PAGE_READS = [
     "results/values.json",
     "results/table1.csv",
+    "results/table1_extended.csv",
     *[f"results/{n}.csv" for n in ("figure3", *MEMBRANE_FIGURES, *FOUNDATION_FIGURES)],
     *[f"results/variants/{v}/{n}.csv" for v in MEMBRANE_VARIANTS for n in MEMBRANE_FIGURES],
     "results/foundation_grid_study.csv",
 ]
-FIGURES_PNG = [f"results/{n}.png" for n in ("figure3", *MEMBRANE_FIGURES, *FOUNDATION_FIGURES)]
+FIGURES_PNG = [f"results/{n}.png" for n in ("figure3", "table1_extended", *MEMBRANE_FIGURES,
+                                            *FOUNDATION_FIGURES)]
 
 
 # page name -> the results files it shows (for its provenance line)

@@ -4,6 +4,7 @@ import json
 import math
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -107,3 +108,19 @@ def test_table1_extended_at_zero_density_is_table1_and_weight_lowers_nu_F():
     assert wet[(10.0, 0.08)] < wet[(10.0, 0.03)] and wet[(10.0, 0.08)] < wet[(70.0, 0.08)]
     per_repeat = [math.log(r / 10) / (127 * math.pi / 360) for r in (16, 15, 15, 15, 16)]
     assert dry["mu_capstan"].iloc[0] == pytest.approx(sum(per_repeat) / 5, rel=1e-13)
+
+
+def test_weight_claim_follows_the_extended_table(tmp_path):
+    """The front page's verdict on the conclusions' overestimate is read from the table: one
+    row where the weight raises the coefficient turns it to not reproduced."""
+    import pandas as pd
+
+    from docs.claims import NOT_REPRODUCED, REPRODUCED, weight_overestimate
+    from docs.values import Results
+
+    table = pd.read_csv(Path(__file__).parent / "reference" / "table1_extended.csv")
+    table.to_csv(tmp_path / "table1_extended.csv", index=False)
+    assert weight_overestimate(Results(tmp_path)).verdict == REPRODUCED
+    table.loc[table["density_gsm"] > 0, "relative_change"] = table["relative_change"].abs()
+    table.to_csv(tmp_path / "table1_extended.csv", index=False)
+    assert weight_overestimate(Results(tmp_path)).verdict == NOT_REPRODUCED
