@@ -280,6 +280,23 @@ capstan_quarter = belt.capstan_limit(sp.pi / 2).subs(base)
 print(f"capstan limit rho -> 0: {float(capstan_quarter):.4f} (paper: 0.258)")
 
 # %% [markdown]
+# (belt-arc)=
+# ### Any arc of contact
+#
+# The paper's contact is $x^2 \in (-\pi/2, 0)$: the pulled end leaves horizontally. Raising
+# the tensometer's grips, as the rig of Table 1 does ($\theta = 127\pi/360$), keeps the hanging
+# side vertical and moves the pulled end to $x^2 = -\pi/2 + \theta$. The balances above hold
+# pointwise, so only the end of the domain moves: $\nu_F$ solves
+# $T(-\pi/2 + \theta; \nu_F) = \tau_{\max}$, and at $\varrho = 0$ it is the capstan value over
+# $\theta$. The 2-D model's equations do not change either; its compatibility (5) with the
+# rotation $w = \partial_2$ has $w^2 = 1$ on both edges, so its edge term is the same for every
+# $\theta$ (`derivations/membrane.py`, `EDGE_X2`).
+
+# %%
+show(r"T(-\pi/2 + \theta)", belt.end_tension())
+show(r"\nu_F\big|_{\varrho = 0}", belt.capstan_limit())
+
+# %% [markdown]
 # For $c \neq 0$ the edge and body terms of (10) and of the derived balance differ too; they
 # do not depend on $u$, so their integrals (the numerator of $\nu_F$) can be compared
 # directly ($\varrho = 0.01$, $\tau_{\max} = 3/2$; 40- and 80-point Gauss–Legendre rules per
