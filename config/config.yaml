@@ -282,7 +282,7 @@ chart:
   numerics:               # overrides of membrane.numerics for the chart's solves: the grid
     max_refinements: 0    # sequence only (Richardson error <= 5.9e-4 measured on the coarse
                           # chart, against 1.2e-3 - 1.8e-3 interpolated; 1/3 of the cost)
-  coarse:                 # 48 nodes per arc, 32 of them 2-D solves (c != 0; 0.5-1 s each)
+  coarse:                 # 48 nodes per arc, 32 of them 2-D solves (both arcs: 38 s on 2 cores)
     ratio: [1.2, 1.5, 2.0, 3.0]     # R > 1 + beta sin(theta), else the weight alone carries
                                     # the tension (InadmissibleScene, and so the queries near)
     beta: [0.0, 0.05, 0.1, 0.15]    # 0.098 is the paper's scene (rho = 0.01, g = 9.81)
@@ -293,7 +293,7 @@ chart:
       - [1.75, 0.125, 0.05]
       - [2.5, 0.075, -0.05]
       - [1.75, 0.025, 0.05]
-  full:                   # 192 nodes per arc, 160 2-D solves
+  full:                   # 192 nodes per arc, 160 2-D solves (both arcs: 124 s on 2 cores)
     ratio: [1.2, 1.3, 1.4, 1.5, 1.75, 2.0, 2.5, 3.0]
     beta: [0.0, 0.05, 0.1, 0.15]
     c: [-0.1, -0.05, 0.0, 0.05, 0.1, 0.15]
