@@ -5,7 +5,7 @@
 # runtime (minutes) and mem_mb below are written by benchmarks/slurm_resources.py from the
 # rules' benchmark files (logs/benchmarks/<rule>/): after a run, `python
 # benchmarks/slurm_resources.py` rewrites set-resources. The local rules (job_config, the
-# drawings chart_figure, the aggregate targets) run on the submitting node.
+# drawings figure and chart_figure, the aggregate targets) run on the submitting node.
 executor: slurm
 jobs: 50
 latency-wait: 60
@@ -20,10 +20,10 @@ default-resources:
   mem_mb: 1000
 set-resources:
   chart: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
-  chart_chunk: {runtime: 5, mem_mb: 500}  # measured: 12 jobs, longest 6.1 s, max_rss 172 MB
-  chart_error: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 4.7 s, max_rss 175 MB
-  chart_figure: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 4.4 s, max_rss 196 MB
-  chart_merge: {runtime: 5, mem_mb: 500}  # measured: 2 jobs, longest 1.2 s, max_rss 131 MB
+  chart_chunk: {runtime: 5, mem_mb: 500}  # measured: 12 jobs, longest 6.0 s, max_rss 174 MB
+  chart_error: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 4.5 s, max_rss 176 MB
+  chart_figure: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 4.0 s, max_rss 195 MB
+  chart_merge: {runtime: 5, mem_mb: 500}  # measured: 2 jobs, longest 1.2 s, max_rss 132 MB
   codegen: {runtime: 10, mem_mb: 2000}  # not measured: the profile's value kept
   docs: {runtime: 10, mem_mb: 2000}  # not measured: the profile's value kept
   experiment_data: {runtime: 5, mem_mb: 500}  # measured: 2 jobs, longest 1.3 s, max_rss 82 MB
