@@ -29,6 +29,7 @@ import logging
 import math
 import sys
 import time
+from pathlib import Path
 
 import pandas as pd
 
@@ -166,6 +167,8 @@ def add_infer_parser(sub) -> None:
     p.add_argument("--speed", default="0", help="pulling speed V (m/s, default 0)")
     p.add_argument("--2d", dest="force_2d", action="store_true",
                    help="the 2-D membrane model too (at c = 0 its 2-D solve, not the belt)")
+    p.add_argument("--chart", help="the membrane model interpolated on the precomputed chart "
+                   "in this folder (results/chart: snakemake --cores 2 chart), not solved")
     p.add_argument("--level", default="0.95", help="bootstrap interval level (default 0.95)")
     p.add_argument("--resamples", default="2000", help="bootstrap resamples (default 2000)")
     p.add_argument("--seed", default="0", help="bootstrap seed (default 0)")
@@ -215,15 +218,16 @@ def run_infer(args) -> int:
     resamples, seed = count("--resamples", args.resamples, 1), count("--seed", args.seed, 0)
     methods = ["capstan", "belt"]
     material = plan = None
-    if args.force_2d or measurement.c != 0:
+    chart_dir = Path(args.chart) if args.chart else None
+    if args.force_2d or measurement.c != 0 or chart_dir:
         from model.membrane.products import plan_from
 
         config = configuration.load(args.config)
         material, plan = config["membrane"]["scene"], plan_from(config)
         methods.append("membrane")
     estimates = infer.infer(measurement, methods, material, plan, args.force_2d, level,
-                            resamples, seed)
-    notes = infer.assumptions(methods, material)
+                            resamples, seed, chart_dir)
+    notes = infer.assumptions(methods, material, chart_dir)
     table = infer.report(measurement, estimates, level) + "".join(f"\nassumed: {a}" for a in notes)
     print(table, file=sys.stderr if args.json == "-" else sys.stdout)
     if args.json:

@@ -6,6 +6,7 @@ one piece, and bad queries and refused nodes are named, never NaN."""
 import json
 import math
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -173,3 +174,30 @@ def test_a_holdout_on_a_node_or_outside_the_chart_is_refused(cfg, nodes, holdout
                                                        "holdouts": [holdout]}}}  # fmt: skip
     with pytest.raises(ParameterError, match=words):
         chart.interpolation_error(bad, {ARC: nodes})
+
+
+def test_infer_reads_the_chart_within_its_stated_error(cfg, nodes, stated, tmp_path):
+    """`infer`'s membrane method on the chart (results/chart/ as written) against its direct
+    solve, for a rig measurement inside the chart: R = 1.5, β = 0.05, c/r0 = 0.05."""
+    from model.experiment.infer import infer
+    from model.experiment.rig import G_N, Measurement, gram_force
+
+    nodes.to_csv(tmp_path / f"arc{chart.arc_name(ARC)}.csv", index=False)
+    pd.DataFrame([{**stated.to_dict(), "arc_deg": ARC}]).to_csv(
+        tmp_path / "interpolation_error.csv", index=False)
+    t0, r0 = gram_force(10.0), 0.05
+    m = Measurement(t0=t0, tmax=(1.5 * t0,), arc=math.radians(ARC), width=r0,
+                    density=0.05 * t0 / (G_N * r0 * r0), r0=r0, c=0.05 * r0)
+    material = cfg["membrane"]["scene"]
+    read = infer(m, ("membrane",), material, chart.chart_plan(cfg), chart_dir=tmp_path)
+    solved = infer(m, ("membrane",), material, chart.chart_plan(cfg))
+    assert m.beta == pytest.approx(0.05)
+    error = read["membrane"].errors[0]
+    assert error >= stated["stated_error_nu_F"]
+    assert abs(read["membrane"].mean - solved["membrane"].mean) <= error
+    with pytest.raises(ParameterError, match="w/r0"):
+        infer(replace(m, width=0.6 * r0), ("membrane",), material, chart_dir=tmp_path,
+              plan=chart.chart_plan(cfg))
+    with pytest.raises(ParameterError, match="chart.arcs_deg"):
+        infer(replace(m, arc=math.radians(63.5)), ("membrane",), material, chart_dir=tmp_path,
+              plan=chart.chart_plan(cfg))

@@ -25,6 +25,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 import numpy as np
 
@@ -93,6 +94,40 @@ def nu_F_2d(scene: Scene, plan: Plan, seeds=()) -> GridResult:
     return answer(scene, plan, seeds)
 
 
+def chart_values(m: Measurement, material: dict, chart_dir: Path) -> tuple[np.ndarray,
+                                                                          np.ndarray]:
+    """ν_F of the membrane model per reading, interpolated on the precomputed chart of
+    ``chart_dir`` (results/chart/, `model.membrane.chart`) instead of solved: ν_F =
+    (ν_F/μ_capstan)(R, β, c/r_0) · ln(R)/θ. Its error: the chart's stated error of ν_F, plus
+    the belt equation's change of ν_F between the chart's inertia ϱV²/τ_0 (``material``'s V
+    and g) and the measurement's β Fr² (the chart is built at one speed). The chart holds one
+    width l and one E, ν: ParameterError unless l = w/r_0 is ``material``'s l."""
+    from model.membrane.chart import Chart, arc_name, interpolate, mu_capstan, read
+
+    arc_deg = math.degrees(m.arc)
+    path = chart_dir / f"arc{arc_name(arc_deg)}.csv"
+    errors_path = chart_dir / "interpolation_error.csv"
+    if not (path.is_file() and errors_path.is_file()):
+        raise ParameterError(f"--chart: {path} or {errors_path} is missing: add {arc_deg:g} to "
+                             "chart.arcs_deg and run `snakemake --cores 2 chart`")
+    if not math.isclose(m.width / m.r0, material["l"], rel_tol=1e-9):
+        raise ParameterError(f"--width/--radius: w/r0 = {m.width / m.r0:.6g} but the chart is "
+                             f"for l = {material['l']:g} (membrane.scene.l); leave out --chart "
+                             "for the 2-D solve")  # fmt: skip
+    stated = read(errors_path)
+    stated = stated[np.isclose(stated["arc_deg"].astype(float), arc_deg)]
+    chart = Chart(read(path), float(stated["stated_error_nu_F"].iloc[0]))
+    chart_speed = material["V"] / math.sqrt(material["g"])  # the chart's Froude number
+    values, errors = [], []
+    for R in m.ratio:
+        correction, _ = interpolate(chart, float(R), m.beta, m.c / m.r0)
+        speed_effect = abs(belt_nu_F(R, 1.0, 1.0, m.beta, 1.0, m.froude, arc=m.arc)
+                           - belt_nu_F(R, 1.0, 1.0, m.beta, 1.0, chart_speed, arc=m.arc))
+        values.append(correction * mu_capstan(float(R), chart.arc_deg))
+        errors.append(chart.stated_error_nu_F + speed_effect)
+    return np.array(values), np.array(errors)
+
+
 def membrane_values(m: Measurement, material: dict, plan: Plan,
                     force_2d: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """ν_F of the membrane model per reading, each distinct T_max/T_0 solved once, seeded by
@@ -134,12 +169,15 @@ def summarise(method: str, values, errors, indices, level: float, seconds: float
 
 def infer(m: Measurement, methods=("capstan", "belt"), material: dict | None = None,
           plan: Plan | None = None, force_2d: bool = False, level: float = 0.95,
-          resamples: int = 2000, seed: int = 0) -> dict[str, Estimate]:
+          resamples: int = 2000, seed: int = 0,
+          chart_dir: Path | None = None) -> dict[str, Estimate]:
     """ν_F of measurement ``m`` by each of ``methods`` (`METHODS`); ``material`` (E, ν, g of
-    membrane.scene) and ``plan`` (`model.membrane.products.plan_from`) for ``membrane``."""
+    membrane.scene) and ``plan`` (`model.membrane.products.plan_from`) for ``membrane``,
+    interpolated on the chart of ``chart_dir`` if given (`chart_values`), else solved."""
     m = m.check()
     readings = {"capstan": lambda: capstan_values(m), "belt": lambda: belt_values(m),
-                "membrane": lambda: membrane_values(m, material, plan, force_2d)}
+                "membrane": (lambda: chart_values(m, material, chart_dir)) if chart_dir
+                else (lambda: membrane_values(m, material, plan, force_2d))}
     unknown = [k for k in methods if k not in METHODS]
     if unknown:
         raise ParameterError(f"methods {unknown} not among {METHODS}")
@@ -162,7 +200,7 @@ def nondimensional(m: Measurement) -> dict:
             "arc": m.arc}  # fmt: skip
 
 
-def assumptions(methods, material: dict | None) -> list[str]:
+def assumptions(methods, material: dict | None, chart_dir: Path | None = None) -> list[str]:
     """What the answer assumes beyond the measurement, in words."""
     out = [f"gram-force and the fabric's weight with standard gravity g = {G_N} m/s^2",
            "belt and membrane: the weight of the fabric on the arc of contact only (not of the "
@@ -171,6 +209,10 @@ def assumptions(methods, material: dict | None) -> list[str]:
         out.append(f"membrane: E = {material['E']:g} and nu = {material['nu']:g} (per unit "
                    "tau0) from the configuration's membrane.scene, not measured; Section 2.3 "
                    "finds nu_F insensitive to them")
+        if chart_dir:
+            out.append(f"membrane: interpolated on the chart in {chart_dir} (its stated error, "
+                       "plus the belt equation's change between its speed and the measured "
+                       "one), not solved")  # fmt: skip
     return out
 
 
