@@ -148,6 +148,7 @@ def test_refused_nodes_are_rows_with_their_error_and_no_value(cfg):
         chart.interpolate(chart.Chart(table, 0.0), 1.1, 0.05, 0.05)
 
 
+@pytest.mark.slow  # draws the chart figure twice: 6 s
 def test_figure_is_the_same_bytes_on_every_run_with_a_panel_per_arc_and_c(tmp_path):
     """Drawn from the reference copies as rule chart_figure does (one CSV per arc)."""
     from figures.chart import draw, main

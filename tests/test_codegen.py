@@ -81,6 +81,7 @@ def test_constants_broadcast_to_the_coordinates():
     assert list(speed) == ["u1", "u2"] and np.allclose(speed["u1"], 0.5 / np.sqrt(0.5))
 
 
+@pytest.mark.slow  # rebuilds the derivations: 2-9 s
 def test_deterministic_in_process_and_across_hash_seeds():
     name = "shell_limiting_derived"
     first = generate.module_text(name)
@@ -93,6 +94,7 @@ def test_deterministic_in_process_and_across_hash_seeds():
     assert other == first
 
 
+@pytest.mark.slow  # rebuilds the derivations: 2-9 s
 def test_generated_headers_current():
     """Cheap staleness check (about 3 s cold: building the equation sets): each file's
     INPUT_SHA256 and CODEGEN_SHA256 against freshly built equation sets."""
@@ -109,6 +111,7 @@ def test_generated_headers_current():
     )
 
 
+@pytest.mark.slow  # rebuilds the derivations: 2-9 s
 def test_generated_files_byte_identical():
     """Full staleness check (about 6 s): every file equals what the generator writes now."""
     stale = [

@@ -36,6 +36,7 @@ def draw(name: str, **changes):
     return module.draw(data, {**scene(FIGURES[name]), **changes})
 
 
+@pytest.mark.slow  # draws each figure twice: 1-2 s each
 @pytest.mark.parametrize("name", sorted(FIGURES))
 def test_pdf_is_the_same_bytes_on_every_run(name, tmp_path):
     """Drawn as rule figure does: the scene from the data job's configuration file."""

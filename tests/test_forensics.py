@@ -155,6 +155,7 @@ def small_config() -> dict:
     return cfg
 
 
+@pytest.mark.slow  # the study's readings on a small configuration: 3-4 s
 def test_membrane_study_on_a_small_configuration():
     """The tables' shape and bookkeeping (c = 0 rows shared, the ϱ = 0 limit, the closures),
     and the finding at this resolution: the derived model has its largest ν_F at c = 0."""

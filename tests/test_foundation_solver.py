@@ -205,6 +205,7 @@ def theta_system(request):
     return scene, theta, shape, A, spla.splu(A)
 
 
+@pytest.mark.slow  # the monolithic 3-D factorisation of the fixture: 8-18 s per θ-grid
 @pytest.mark.parametrize("symmetric", [True, False])
 def test_synthesised_modes_solve_the_3d_system(theta_system, symmetric):
     """On either θ-grid (`model.core.theta_grid`): the mode responses, synthesised with the

@@ -64,6 +64,7 @@ print(json.dumps({"status": status, "files": files, "sympy": "sympy" in sys.modu
 """
 
 
+@pytest.mark.slow  # imports each job's modules in a fresh interpreter: 1-4 s each
 @pytest.mark.parametrize("job", sorted(JOBS))
 def test_rule_code_covers_what_the_job_imports(job, tmp_path):
     """Run one product of each kind of job as its rule does (``python -m model run``) and list

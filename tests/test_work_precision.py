@@ -26,6 +26,7 @@ def falls(table, by):
         assert np.all(np.diff(err) < 0), f"{key}: errors {err} do not fall with the grid"
 
 
+@pytest.mark.slow  # the membrane study on a small configuration: 3 s
 def test_membrane_errors_fall_with_the_grid():
     cfg = copy.deepcopy(CONFIG)
     cfg["work_precision"].update(repeats=1)

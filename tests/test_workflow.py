@@ -14,6 +14,8 @@ from pathlib import Path
 import pytest
 from scratch import ROOT, planned_rules, scratch_copy, snakemake
 
+# Snakemake on a scratch copy: 3-30 s per test (the notebook job and the SIGINT run longest)
+pytestmark = pytest.mark.slow
 TARGETS = [
     "results/table1.csv",
     "results/figure3.png",
