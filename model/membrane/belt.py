@@ -58,16 +58,16 @@ def belt_nu_F(tau_max, tau0=1.0, r0=1.0, rho=0.0, g=9.81, V=0.0, arc=QUARTER) ->
 
     if f(0.0) >= 0:
         raise InadmissibleScene(
-            f"tau_max = {tau_max} is reached without friction (T(end; nu_F=0) = "
-            f"{f(0.0) + tau_max:.6g}): the weight alone carries it"
+            f"tau_max = {tau_max} is reached without friction (with nu_F = 0 the pulled end's "
+            f"tension is {f(0.0) + tau_max:.6g}): the weight alone carries it"
         )
     if f(NU_F_MAX) <= 0:
         theta = np.linspace(-QUARTER, end, 721)
         f_n = belt.normal_reaction(theta, 0.0, tau0, r0, rho, g, V).min()
         why = (f"the normal reaction reaches {f_n:.3g} < 0 (the strip lifts off)" if f_n < 0
                else "friction cannot raise the tension that far")  # fmt: skip
-        raise InadmissibleScene(f"no nu_F in [0, {NU_F_MAX}] gives T(end) = tau_max = "
-                                f"{tau_max}: {why}")  # fmt: skip
+        raise InadmissibleScene(f"no nu_F in [0, {NU_F_MAX}] gives tau_max = {tau_max} at the "
+                                f"pulled end: {why}")  # fmt: skip
     return brentq(f, 0.0, NU_F_MAX, xtol=XTOL, rtol=4 * np.finfo(float).eps)
 
 
