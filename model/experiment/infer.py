@@ -34,7 +34,7 @@ from model.experiment.capstan import capstan_mu
 from model.experiment.rig import G_N, Measurement
 from model.membrane.admissibility import admit_belt
 from model.membrane.belt import XTOL, belt_nu_F
-from model.membrane.products import GridResult, Plan, answer
+from model.membrane.products import Plan, answer
 from model.membrane.scene import Scene
 
 METHODS = ("capstan", "belt", "membrane")
@@ -88,12 +88,6 @@ def scene(m: Measurement, k: int, material: dict) -> Scene:
                  **m.scene_parameters(k, material["g"])).check()  # fmt: skip
 
 
-def nu_F_2d(scene: Scene, plan: Plan, seeds=()) -> GridResult:
-    """ν_F of one non-dimensional scene with its error: the single place the membrane model is
-    asked (a precomputed chart can answer here instead)."""
-    return answer(scene, plan, seeds)
-
-
 def chart_values(m: Measurement, material: dict, chart_dir: Path) -> tuple[np.ndarray,
                                                                           np.ndarray]:
     """ν_F of the membrane model per reading, interpolated on the precomputed chart of
@@ -116,6 +110,9 @@ def chart_values(m: Measurement, material: dict, chart_dir: Path) -> tuple[np.nd
                              "for the 2-D solve")  # fmt: skip
     stated = read(errors_path)
     stated = stated[np.isclose(stated["arc_deg"].astype(float), arc_deg)]
+    if stated.empty:
+        raise ParameterError(f"--chart: {errors_path} states no error for arc {arc_deg:g}: "
+                             "rerun `snakemake --cores 2 chart`")
     chart = Chart(read(path), float(stated["stated_error_nu_F"].iloc[0]))
     chart_speed = material["V"] / math.sqrt(material["g"])  # the chart's Froude number
     values, errors = [], []
@@ -138,7 +135,7 @@ def membrane_values(m: Measurement, material: dict, plan: Plan,
     solved, seeds = {}, ()
     for k, ratio in enumerate(m.ratio):
         if ratio not in solved:
-            solved[ratio] = nu_F_2d(scene(m, k, material), plan, seeds)
+            solved[ratio] = answer(scene(m, k, material), plan, seeds)
             seeds = solved[ratio].solutions
     results = [solved[ratio] for ratio in m.ratio]
     return np.array([r.nu_F for r in results]), np.array([r.nu_F_error for r in results])
