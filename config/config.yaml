@@ -39,10 +39,13 @@ membrane:
     eps: 1.0e-6           # regularisation (6)-(7) of law (8) (|u| ~ 1e-3); see the eps study
     balance: equations    # equations (balance row + slack) | none (discrete compatibility)
     symmetric: true       # solve on x1 in (0, l/2) with symmetry rows on x1 = l/2
-    accuracy: 2           # of the finite differences and the quadrature: 2 or 4
-    grids: [[65, 13], [129, 25], [257, 49]]  # (n1, n2), spacing halved; x1 needs the finer
-                          # spacing (measured: x2 refinement moves nu_F by < 6e-5 beyond 13)
-    target_error: 1.0e-4  # refine further while the Richardson error exceeds this ...
+    accuracy: spectral    # Chebyshev collocation (model/core/chebyshev.py), or finite
+                          # differences of accuracy 2 or 4 (work-precision: results/work_precision/)
+    grading: [0.0, 0.0]   # finite differences only: s of the sine map clustering the nodes
+                          # toward the edges in x1, x2 (0: uniform; [0.8, 0.95] measured best at 4)
+    grids: [[33, 17], [41, 21], [49, 25]]  # (n1, n2): collocation, more nodes in both; finite
+                          # differences, spacing halved (e.g. [[65, 13], [129, 25], [257, 49]])
+    target_error: 1.0e-6  # refine further while the error estimate exceeds this ...
     max_refinements: 1    # ... or the last three grids are not asymptotic, at most this often
     max_relative_error: 0.1  # refuse a nu_F whose error estimate exceeds this fraction of it
     belt_at_c0: true      # c = 0 (kinetic, derived): the belt equation, which the 2-D solver
@@ -54,14 +57,13 @@ membrane:
                           # finest grid exceeds this: the model is small-strain elasticity
   variants:               # results/variants/<name>/: overrides of `numerics` (same scans)
     law8:                 # the paper's friction law (8); its singular direction at the gauge
-      friction: law8      # limits it to order 1-2: M's coarser sequence, no refinement
+      friction: law8      # limits it to order 1-2: second-order differences on M's coarser
+      accuracy: 2         # sequence, no refinement
       grids: [[9, 13], [17, 25], [33, 49]]
       max_refinements: 0
-    printed:              # the component forms and relation (10) exactly as printed
-      variant: printed
+    printed:              # the component forms and relation (10) exactly as printed, by
+      variant: printed    # collocation on the grids above
       closure: eq10_sqrt2
-      grids: [[17, 7], [33, 13], [65, 25]]
-      max_refinements: 0
   extension:              # "Extending that range yet further to c = -0.02 (not shown)": read
     tau_max: 1.5          # as c = -0.2; values.csv rows extension_*
     c_over_40: [-5, -6, -7, -8]
@@ -97,6 +99,7 @@ forensics:
                           # annihilates it too; measured once (2026-12-17), its curves then fall
                           # for c != 0 as with either closure
     numerics:             # overrides of membrane.numerics (kinetic friction throughout)
+      accuracy: 2         # second-order differences, on which the study was made
       grids: [[33, 7], [65, 13], [129, 25]]   # one halving coarser than the figures' ...
       target_error: 1.0e-4                    # ... refined once where the Richardson error
       max_refinements: 1                      # exceeds this or the sequence is not asymptotic
@@ -245,13 +248,20 @@ stress:
       E: [10.0, 100.0, 1000.0, 1.0e+5, 1.0e+7]
       nu: [-0.99, -0.5, 0.0, 0.25, 0.45, 0.4999]
     capstan_tau_max: [1.0001, 1.05, 1.5, 3.0, 5.0, 10.0]   # at rho = 0, V = 0 (capstan limit)
-    grids:                # membrane.numerics.grids on the 2-D paths, exactly these (no
-      - [[7, 5], [13, 9], [25, 17]]          # refinement): the coarsest allowed (n1 >= 7 odd,
-      - [[7, 9], [13, 17], [25, 33]]         # n2 >= 5) ...
-      - [[17, 5], [33, 9], [65, 17]]
-      - [[65, 13], [129, 25], [257, 49]]     # membrane.numerics.grids
-      - [[41, 63], [81, 125], [161, 249]]    # to the paper's 160 x 250 ...
-      - [[81, 125], [161, 249], [321, 497]]  # ... and 4x its nodes (2x per direction)
+    grids:                # membrane.numerics overrides on the 2-D paths, exactly these grids
+                          # (no refinement). Collocation: the coarsest allowed (n >= 5) ...
+      - {accuracy: spectral, grids: [[5, 5], [7, 7], [9, 9]]}
+      - {accuracy: spectral, grids: [[33, 17], [41, 21], [49, 25]]}   # membrane.numerics.grids
+      - {accuracy: spectral, grids: [[49, 25], [65, 33], [81, 41]]}   # ... to 4x its nodes.
+                          # Second-order differences: the coarsest allowed (n1 >= 7 odd, n2 >= 5)
+      - {accuracy: 2, grids: [[7, 5], [13, 9], [25, 17]]}
+      - {accuracy: 2, grids: [[7, 9], [13, 17], [25, 33]]}
+      - {accuracy: 2, grids: [[17, 5], [33, 9], [65, 17]]}
+      - {accuracy: 2, grids: [[65, 13], [129, 25], [257, 49]]}
+      - {accuracy: 2, grids: [[41, 63], [81, 125], [161, 249]]}    # to the paper's 160 x 250 ...
+      - {accuracy: 2, grids: [[81, 125], [161, 249], [321, 497]]}  # ... and 4x its nodes
+      - {accuracy: 4, grids: [[9, 5], [17, 9], [33, 17]]}          # fourth order, uniform ...
+      - {accuracy: 4, grading: [0.8, 0.95], grids: [[33, 9], [65, 17], [129, 33]]}  # ... graded
     c: [-0.2, -0.1, 0.0, 0.025, 0.1, 0.225, 0.5, 0.8, 0.9, 0.99, 0.999]  # 2-D solver, r0 = 1
   foundation:
     refinement:           # foundation.numerics overrides tried in turn, the next only where the

@@ -35,7 +35,10 @@ $defs:
       eps: {$ref: "#/$defs/positive", description: "regularisation (6)-(7) of law (8)"}
       balance: {enum: [equations, none], description: "the global balance row, or none"}
       symmetric: {type: boolean, description: "solve on half the width with symmetry rows"}
-      accuracy: {enum: [2, 4], description: "order of the finite differences and the quadrature"}
+      accuracy: {enum: [2, 4, spectral], description: "order of the finite differences and the quadrature, or Chebyshev collocation"}
+      grading: {type: array, minItems: 2, maxItems: 2,
+                items: {type: number, minimum: 0, exclusiveMaximum: 1},
+                description: "s of the sine map clustering the nodes toward the edges in x1, x2 (0: uniform)"}
       grids: {$ref: "#/$defs/membrane_grids"}
       target_error: {$ref: "#/$defs/non_negative", description: "refine while the error exceeds this"}
       max_refinements: {type: integer, minimum: 0, description: "refinements beyond the grids"}
@@ -53,7 +56,9 @@ $defs:
     additionalProperties: false
     required: [accuracy, grids]
     properties:
-      accuracy: {enum: [2, 4]}
+      accuracy: {enum: [2, 4, spectral]}
+      grading: {type: array, minItems: 2, maxItems: 2,
+                items: {type: number, minimum: 0, exclusiveMaximum: 1}}
       grids: {type: array, minItems: 3,
               items: {type: array, minItems: 2, maxItems: 2, items: {type: integer, minimum: 5}}}
   chart_level:
@@ -226,7 +231,7 @@ properties:
         allOf:
           - $ref: "#/$defs/membrane_numerics"
           - required: [variant, closure, friction, gauge, gauge_offset, eps, balance, symmetric,
-                       accuracy,
+                       accuracy, grading,
                        grids,
                        target_error, max_refinements, max_relative_error, belt_at_c0,
                        newton_tol, max_iter, reuse_factorisation, max_strain]
@@ -358,7 +363,10 @@ properties:
               V: {$ref: "#/$defs/sweep"}
               rho: {$ref: "#/$defs/sweep"}
           capstan_tau_max: {$ref: "#/$defs/sweep", description: "tau_max at rho = V = 0"}
-          grids: {type: array, items: {$ref: "#/$defs/membrane_grids"}}
+          grids:
+            description: "membrane.numerics overrides, each a grid sequence (and its scheme)"
+            type: array
+            items: {$ref: "#/$defs/membrane_sequence"}
           c: {$ref: "#/$defs/sweep", description: "curvature parameters, on the 2-D solver"}
       foundation:
         type: object

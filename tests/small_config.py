@@ -15,7 +15,7 @@ def small_config() -> dict:
     with open(ROOT / "config" / "config.yaml") as f:
         cfg = copy.deepcopy(yaml.safe_load(f))
     m = cfg["membrane"]
-    m["numerics"].update(grids=[[9, 5], [17, 9], [33, 17]], max_refinements=0)
+    m["numerics"].update(grids=[[17, 9], [25, 13], [33, 17]], max_refinements=0)
     m["paper_grid"] = [33, 49]
     m["figure4"] = {"tau_max": [1.25, 1.5, 2.0]}
     m["figure5"] = {"tau_max": [1.5, 2.0], "rho": [0.0, 0.015, 0.03]}
@@ -40,7 +40,8 @@ def small_config() -> dict:
     f["grid_study"]["figure9"]["width"] = [{"theta_width": w} for w in (0.1, 0.05, 0.025)]
     fm = cfg["forensics"]["membrane"]
     fm.update(readings=["derived", "hodge"], closures=["derived_balance"],
-              own_compatibility=["derived"], numerics={"grids": m["numerics"]["grids"]},
+              own_compatibility=["derived"],
+              numerics={"accuracy": 2, "grids": [[9, 5], [17, 9], [33, 17]]},
               closure_numerics={})
     fm["gauge"].update(grid=[9, 5], c_over_40=[1])
     cfg["forensics"]["foundation"]["uniform_grids"] = [[4, 12]]

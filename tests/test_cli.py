@@ -55,7 +55,7 @@ BAD_INPUT = {  # id: (product, section, path, value, the words the message must 
     "target NaN": ("figure6", "membrane", ("numerics", "target_error"), float("nan"),
                    "target_error"),
     "equal grids": ("figure6", "membrane", ("numerics", "grids"), [[17, 9]] * 3,
-                    "does not halve"),
+                    "does not add nodes"),
     "decreasing grids": ("figure6", "membrane", ("numerics", "grids"),
                          [[65, 13], [33, 7], [17, 4]], "grids"),
     "fractional grid": ("figure6", "membrane", ("numerics", "grids"),

@@ -1,6 +1,7 @@
 """Finite differences of accuracy 2 or 4 on tensor-product grids in 1, 2 or 3 dimensions,
 uniform or graded (explicit nodes per direction: `diff_matrix_nodes`, `graded_grid`,
-`geometric_nodes`).
+`geometric_nodes`, `sine_map`), or Chebyshev collocation (``accuracy = SPECTRAL``: every
+direction on its Chebyshev–Gauss–Lobatto nodes, `model.core.chebyshev`; dense 1-D factors).
 
 Nodes include both endpoints of a non-periodic direction; a periodic direction of length L has
 n nodes at spacing L/n (the endpoint x = upper is the node x = lower and is not duplicated).
@@ -25,21 +26,26 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sps
 
+from model.core import chebyshev
 from model.generated import stencils
 
-ACCURACIES = (2, 4)
+SPECTRAL = "spectral"  # Chebyshev collocation (`model.core.chebyshev`)
+ACCURACIES = (2, 4, SPECTRAL)
 MIN_NODES_PERIODIC = 3
 
 
-def min_nodes(accuracy: int) -> int:
-    """Nodes a non-periodic direction needs for the one-sided second-derivative stencil."""
-    return accuracy + 2
+def min_nodes(accuracy) -> int:
+    """Nodes a non-periodic direction needs for the one-sided second-derivative stencil (for
+    collocation: the nodes of a quadratic)."""
+    return chebyshev.MIN_NODES if accuracy == SPECTRAL else accuracy + 2
 
 
-def check_nodes(n: int, periodic: bool, where: str = "", accuracy: int = 2) -> None:
+def check_nodes(n: int, periodic: bool, where: str = "", accuracy=2) -> None:
     """Raise ValueError if n nodes are too few for the stencils of a (periodic) direction."""
     if accuracy not in ACCURACIES:
         raise ValueError(f"{where}finite-difference accuracy {accuracy} not in {ACCURACIES}")
+    if accuracy == SPECTRAL and periodic:
+        raise ValueError(f"{where}Chebyshev collocation is for non-periodic directions")
     need = max(MIN_NODES_PERIODIC, accuracy + 1) if periodic else min_nodes(accuracy)
     if n < need:
         kind = "periodic" if periodic else "non-periodic"
@@ -138,6 +144,10 @@ class Grid:
             if not hi > lo:
                 raise ValueError(f"direction x{i + 1}: upper {hi} must exceed lower {lo}")
             check_nodes(n, p, f"direction x{i + 1}: ", self.accuracy)
+            if self.accuracy == SPECTRAL and not (
+                    self.nodes[i] is not None and chebyshev.is_lobatto(self.nodes[i])):
+                raise ValueError(f"direction x{i + 1}: Chebyshev collocation needs the "
+                                 "Lobatto nodes (model.core.chebyshev.nodes)")
 
     @property
     def ndim(self) -> int:
@@ -178,7 +188,9 @@ class Grid:
         if len(index) > 2 or any(not 0 <= i < self.ndim for i in index):
             raise ValueError(f"multi-index {index} not of order ≤ 2 in {self.ndim} dimensions")
         factors = [
-            diff_matrix_1d(n, h, index.count(i), p, self.accuracy) if a is None
+            sps.csr_matrix(chebyshev.differentiation_matrix(a, index.count(i)))
+            if self.accuracy == SPECTRAL
+            else diff_matrix_1d(n, h, index.count(i), p, self.accuracy) if a is None
             else diff_matrix_nodes(np.array(a), index.count(i), self.accuracy)
             for i, (n, h, p, a) in enumerate(
                 zip(self.shape, self.h, self.periodic, self.nodes, strict=True)
@@ -291,6 +303,23 @@ def graded_grid(axes) -> Grid:
     axes = [np.asarray(a, dtype=float) for a in axes]
     return Grid(tuple(a[0] for a in axes), tuple(a[-1] for a in axes),
                 tuple(a.size for a in axes), nodes=tuple(axes))  # fmt: skip
+
+
+def sine_map(lo: float, hi: float, n: int, s: float,
+             half: bool = False) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    """Nodes x_k = lo + (hi − lo) X(ξ_k) on uniform ξ_k = k/(n − 1), X(ξ) = ξ − s sin(2πξ)/(2π),
+    clustered toward both ends (spacing end/middle (1 − s)/(1 + s); s = 0: uniform), and
+    dx/dξ = (hi − lo) X'(ξ) at them, for quadrature in ξ (`model.core.quadrature`). X is
+    smooth, so the Lagrange weights of `diff_matrix_nodes` keep their order. ``half``: the
+    first half of that map, X(ξ) = ξ − s sin(πξ)/π, clustered at lo only (the grid of a
+    symmetric half domain [lo, hi], the same nodes as the full map's on [lo, 2hi − lo])."""
+    if not 0.0 <= s < 1.0:
+        raise ValueError(f"grading s = {s} must be in [0, 1)")
+    xi = np.linspace(0.0, 1.0, n)
+    k = np.pi if half else 2 * np.pi
+    x = lo + (hi - lo) * (xi - s * np.sin(k * xi) / k)
+    x[0], x[-1] = lo, hi
+    return x, (hi - lo) * (1.0 - s * np.cos(k * xi))
 
 
 def geometric_nodes(lo: float, hi: float, n: int, ratio: float, toward: str) -> np.ndarray:

@@ -1,11 +1,15 @@
 """Quadrature on the nodes of a grid: the integral of the piecewise-linear interpolant
 (accuracy 2, any nodes), or composite Simpson with one 3/8 panel for an odd number of
-intervals (accuracy 4, equally spaced nodes; the panels of `derivations.stencils`)."""
+intervals (accuracy 4, equally spaced nodes; the panels of `derivations.stencils`). On nodes
+x(ξ) of a smooth map of uniform ξ, ∫ f dx = ∫ f x'(ξ) dξ by the same rules in ξ (``jacobian``:
+x'(ξ) at the nodes), which keeps their order. On Chebyshev–Gauss–Lobatto nodes (accuracy
+``spectral``) the Clenshaw–Curtis rule (`model.core.chebyshev`)."""
 
 from __future__ import annotations
 
 import numpy as np
 
+from model.core import chebyshev
 from model.generated import stencils
 
 
@@ -39,15 +43,22 @@ def simpson_weights(axis) -> np.ndarray:
     return w
 
 
-def axis_weights(axis, accuracy: int = 2) -> np.ndarray:
-    """The 1-D weights of ``accuracy`` 2 (`trapezoid_weights`) or 4 (`simpson_weights`)."""
-    return simpson_weights(axis) if accuracy == 4 else trapezoid_weights(axis)
+def axis_weights(axis, accuracy=2, jacobian=None) -> np.ndarray:
+    """The 1-D weights of ``accuracy`` 2 (`trapezoid_weights`), 4 (`simpson_weights`) or
+    ``spectral`` (Clenshaw–Curtis); with ``jacobian`` (x'(ξ) at the nodes of a map of uniform
+    ξ, step 1/(n − 1) from 0) the finite-difference rule in ξ times x'(ξ)."""
+    if accuracy == "spectral":
+        return chebyshev.clenshaw_curtis_weights(axis)
+    if jacobian is None:
+        return simpson_weights(axis) if accuracy == 4 else trapezoid_weights(axis)
+    xi = np.arange(len(axis)) / (len(axis) - 1.0)
+    return axis_weights(xi, accuracy) * np.asarray(jacobian, dtype=float)
 
 
-def grid_weights(axes, accuracy: int = 2) -> np.ndarray:
+def grid_weights(axes, accuracy=2, jacobians=None) -> np.ndarray:
     """Weights of the tensor-product rule of `axis_weights` on the nodes ``axes`` (flat, C
-    order)."""
+    order); ``jacobians``: per direction x'(ξ) or None (uniform)."""
     out = np.ones(1)
-    for axis in axes:
-        out = np.outer(out, axis_weights(axis, accuracy)).ravel()
+    for axis, jac in zip(axes, jacobians or (None,) * len(axes), strict=True):
+        out = np.outer(out, axis_weights(axis, accuracy, jac)).ravel()
     return out

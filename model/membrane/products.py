@@ -1,13 +1,15 @@
 """Section 2.3 products: Figures 4–7, the quoted values and the sensitivity study, from the
 `membrane` block of the configuration.
 
-Each 2-D ν_F comes from the grid sequence ``numerics.grids`` (spacing halved in both directions),
-extended by further halvings (at most ``numerics.max_refinements``) while the Richardson error
-estimate exceeds ``numerics.target_error``, or the last three grids are not in the asymptotic
-range and their last difference exceeds a tenth of the target; the reported value is the
-finest grid's, with the Richardson estimate |ν_h − ν_2h| / (2^p − 1), p the order observed
-on the last three grids but at most the scheme's order 2 (see `richardson`), and at least
-the Newton tolerance ``numerics.newton_tol`` each grid's ν_F is converged to.
+Each 2-D ν_F comes from the grid sequence ``numerics.grids`` (finite differences: spacing
+halved in both directions; Chebyshev collocation: more nodes in both), extended by further
+refinements (at most ``numerics.max_refinements``, `next_grid`) while the error estimate
+exceeds ``numerics.target_error``, or the last three grids are not in the asymptotic range
+and their last difference exceeds a tenth of the target; the reported value is the finest
+grid's, with the estimate of `richardson` (finite differences: |ν_h − ν_2h| / (2^p − 1), p
+the order observed on the last three grids but at most the scheme's; collocation: the larger
+of the last two differences), and at least the Newton tolerance ``numerics.newton_tol`` each
+grid's ν_F is converged to.
 Scenes of a scan are solved in order: the coarsest grid's Newton iteration is seeded by the
 previous scene's solution (continuation in τ_max, ϱ, c), every finer grid's by the coarser
 grid's solution (interpolated; measured to need fewer iterations than the neighbour scene).
@@ -23,6 +25,7 @@ solver agrees with it to its discretisation error (tests/test_membrane_solver.py
 from __future__ import annotations
 
 import logging
+import math
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -30,6 +33,7 @@ import pandas as pd
 
 from model.core.convergence import observed_order
 from model.core.errors import ConvergenceError, ParameterError, ResolutionError
+from model.core.fd import SPECTRAL
 from model.membrane.admissibility import admit_2d, admit_belt, warn_strain
 from model.membrane.belt import XTOL, belt_nu_F, capstan_nu_F
 from model.membrane.scene import Numerics, Scene
@@ -84,21 +88,12 @@ def scene_from(cfg: dict, **overrides) -> Scene:
 
 def plan_from(cfg: dict, **overrides) -> Plan:
     """The Plan of ``membrane.numerics`` (validated by config/schema.yaml), with the grid
-    sequence checked: every grid valid for the solver, each the previous one with the spacing
-    halved in both directions (n − 1 doubles), as Richardson's estimate assumes."""
+    sequence checked (`check_sequence`) and every grid valid for the solver."""
     num = dict(cfg["membrane"]["numerics"])
     extra = {k: num.pop(k) for k in NUMERICS_ONLY}
     grids = tuple(tuple(int(n) for n in g) for g in extra["grids"])
-    if len(grids) < 3:
-        raise ParameterError("membrane.numerics.grids needs at least three grids (Richardson "
-                             "error with an observed order)")
-    for coarse, fine in zip(grids, grids[1:], strict=False):
-        if any(f - 1 != 2 * (c - 1) for c, f in zip(coarse, fine, strict=True)):
-            raise ParameterError(
-                f"membrane.numerics.grids: {list(coarse)} -> {list(fine)} does not halve the "
-                "spacing (n - 1 must double from one grid to the next)"
-            )
     num.update(overrides)
+    check_sequence(grids, num.get("accuracy", 2))
     numerics = Numerics(n1=grids[0][0], n2=grids[0][1], **num).check()
     for g in grids:
         replace(numerics, n1=g[0], n2=g[1]).check()
@@ -107,27 +102,68 @@ def plan_from(cfg: dict, **overrides) -> Plan:
                 float(extra["max_strain"]))  # fmt: skip
 
 
+def check_sequence(grids, accuracy) -> None:
+    """At least three grids (an error estimate with a check of it), each the previous one
+    refined in both directions: for finite differences with the spacing halved (n − 1
+    doubles), as Richardson's estimate assumes; for collocation with more nodes in both."""
+    if len(grids) < 3:
+        raise ParameterError("membrane.numerics.grids needs at least three grids (an error "
+                             "estimate and its check)")
+    for coarse, fine in zip(grids, grids[1:], strict=False):
+        if accuracy == SPECTRAL:
+            bad = any(f <= c for c, f in zip(coarse, fine, strict=True))
+            need = "add nodes in both directions"
+        else:
+            bad = any(f - 1 != 2 * (c - 1) for c, f in zip(coarse, fine, strict=True))
+            need = "halve the spacing (n - 1 must double from one grid to the next)"
+        if bad:
+            raise ParameterError(f"membrane.numerics.grids: {list(coarse)} -> {list(fine)} "
+                                 f"does not {need}")
+
+
+def next_grid(grids, accuracy) -> tuple:
+    """The refinement after the last grid: the spacing halved (finite differences), or the
+    last step in n − 1 repeated (collocation)."""
+    if accuracy == SPECTRAL:
+        return tuple(2 * f - c for c, f in zip(grids[-2], grids[-1], strict=True))
+    return tuple(2 * (f - 1) + 1 for f in grids[-1])
+
+
 def where(scene: Scene) -> str:
     """The scene, for messages."""
     return (f"scene tau_max = {scene.tau_max:g}, c = {scene.c:g}, rho = {scene.rho:g}, "
             f"E = {scene.E:g}, nu = {scene.nu:g}, V = {scene.V:g}")  # fmt: skip
 
 
-def _order(values) -> float:
-    """The observed order of the last three values of a halving sequence (NaN: no monotone
-    convergence)."""
-    return observed_order((4.0, 2.0, 1.0), values[-3:])
+def _order(values, grids=None) -> float:
+    """The observed order of the last three values of a refinement sequence in h = 1/(n₁ − 1)
+    (halvings when ``grids`` is None; NaN: no monotone convergence)."""
+    h = (4.0, 2.0, 1.0) if grids is None else tuple(1.0 / (g[0] - 1) for g in grids[-3:])
+    return observed_order(h, values[-3:])
 
 
-def richardson(values, accuracy: int = 2) -> tuple[float, float]:
-    """(error of the last value, observed order) from values on grids of halving spacing,
-    the order clamped to [P_MIN, accuracy + 2] (``accuracy`` with fewer than three values or a
-    zero difference). The error uses an order of at most ``accuracy``: an observed order above
-    the scheme's is a pre-asymptotic mix of terms, and with it the estimate falls short of the
-    true error (measured at c = 0 against the belt equation: order 2.07, estimate 3.20e-6,
-    error 3.32e-6 on 65x13 -> 257x49). When the last two differences change sign (not in the
-    asymptotic range) the error is the largest difference and the order is reported as 0."""
+def richardson(values, accuracy=2, grids=None) -> tuple[float, float]:
+    """(error of the last value, observed order) from values on a refinement sequence.
+
+    Finite differences (grids of halving spacing): the order clamped to [P_MIN, accuracy + 2]
+    (``accuracy`` with fewer than three values or a zero difference). The error uses an order
+    of at most ``accuracy``: an observed order above the scheme's is a pre-asymptotic mix of
+    terms, and with it the estimate falls short of the true error (measured at c = 0 against
+    the belt equation: order 2.07, estimate 3.20e-6, error 3.32e-6 on 65x13 -> 257x49). When
+    the last two differences change sign (not in the asymptotic range) the error is the
+    largest difference and the order is reported as 0.
+
+    Collocation (``spectral``, ``grids`` the sequence): the error is the larger of the last
+    two differences. For an algebraic rate k (a corner singularity) and grids in the ratio r
+    the last value's error is |d|/(r^k − 1), below |d| once r^k ≥ 2: r = 5/4 needs k ≥ 3.1,
+    measured k ≈ 4.4; the earlier difference covers an oscillating sequence (measured on
+    Figure 7's scenes against 65x33: the error of 49x25 is at most 3.8e-8, 0.2-1x the larger
+    difference of 33x17 -> 41x21 -> 49x25). The order is the observed one in h = 1/(n₁ − 1),
+    0 when the differences change sign."""
     d = np.diff(np.asarray(values, dtype=float))
+    if accuracy == SPECTRAL:
+        p = _order(values, grids) if len(d) >= 2 else math.nan
+        return float(np.max(np.abs(d[-2:]))), (0.0 if math.isnan(p) else float(p))
     if len(d) >= 2 and d[-1] * d[-2] < 0:
         return float(np.max(np.abs(d))), 0.0
     p = _order(values) if len(d) >= 2 and d[-1] != 0 and d[-2] != 0 else float(accuracy)
@@ -135,14 +171,17 @@ def richardson(values, accuracy: int = 2) -> tuple[float, float]:
     return abs(d[-1]) / (2 ** min(p, accuracy) - 1), p
 
 
-def in_asymptotic_range(values, accuracy: int = 2) -> bool:
-    """The last two differences have one sign and their ratio gives an order within
-    ``accuracy`` ± ASYMPTOTIC (or both vanish)."""
+def in_asymptotic_range(values, accuracy=2) -> bool:
+    """Finite differences: the last two differences have one sign and their ratio gives an
+    order within ``accuracy`` ± ASYMPTOTIC (or both vanish). Collocation: the last difference
+    is at most half the one before (the sequence contracts)."""
     d = np.diff(np.asarray(values[-3:], dtype=float))
     if len(d) < 2:
         return False
     if d[-1] == 0 == d[-2]:
         return True
+    if accuracy == SPECTRAL:
+        return abs(d[-1]) <= 0.5 * abs(d[-2])
     return abs(_order(values) - accuracy) <= ASYMPTOTIC
 
 
@@ -170,13 +209,12 @@ def nu_F_on_grids(scene: Scene, plan: Plan, seeds=()) -> GridResult:
         values.append(sols[-1].nu_F)
         i += 1
         if i == len(grids) and len(grids) < len(plan.grids) + plan.max_refinements:
-            err, _ = richardson(values, accuracy)
+            err, _ = richardson(values, accuracy, grids)
             unsettled = not in_asymptotic_range(values, accuracy) and abs(
                 values[-1] - values[-2]) > plan.target_error / 10
             if err > plan.target_error or unsettled:
-                finer = num.refined()
-                grids.append((finer.n1, finer.n2))
-    err, p = richardson(values, accuracy)
+                grids.append(next_grid(grids, accuracy))
+    err, p = richardson(values, accuracy, grids)
     err = max(err, plan.numerics.newton_tol)  # no finer than each grid's Newton tolerance
     asym = in_asymptotic_range(values, accuracy)
     text = where(scene)

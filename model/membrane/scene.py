@@ -4,10 +4,10 @@ solver (`Numerics`), each checked before any solve."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from model.core.errors import ParameterError
-from model.core.fd import ACCURACIES, min_nodes
+from model.core.fd import ACCURACIES, SPECTRAL, min_nodes
 from model.core.validation import require_finite, require_in_open_interval, require_positive
 from model.generated import elastic_moduli
 
@@ -20,6 +20,7 @@ VARIANTS = ("derived", "printed", "no_curvature", "hodge", "componentwise_lb",
 LAW8_VARIANTS = ("derived", "printed")
 CLOSURES = ("derived_balance", "eq10_sqrt2")  # compatibility (5) with w = ∂₂, or (10)'s √2
 BALANCES = ("equations", "none")
+MAX_DENSE_UNKNOWNS = 8000  # collocation: the dense Jacobian of this many unknowns is 512 MB
 
 
 @dataclass(frozen=True)
@@ -80,7 +81,9 @@ class Numerics:
 
     n1: int = 17  # nodes across x¹ ∈ (0, l) (full width; the half grid has (n1 + 1)/2)
     n2: int = 25  # nodes along x² ∈ (−π/2, −π/2 + arc)
-    accuracy: int = 2  # of the finite differences and the quadrature: 2 or 4
+    accuracy: int | str = 2  # of the finite differences and the quadrature: 2, 4 or spectral
+    grading: tuple = (0.0, 0.0)  # s of `model.core.fd.sine_map` in x¹, x² (0: uniform;
+    # finite differences only)
     variant: str = "derived"
     closure: str = "derived_balance"
     friction: str = "kinetic"
@@ -92,6 +95,9 @@ class Numerics:
     newton_tol: float = 1e-11  # on |Δν_F| and on max|ΔU| / max|U|
     max_iter: int = 30
     reuse_factorisation: bool = True  # chord steps with the stored LU while they contract
+
+    def __post_init__(self):
+        object.__setattr__(self, "grading", tuple(self.grading))  # a list from the config
 
     def check(self) -> Numerics:
         for name, value, allowed in (
@@ -121,10 +127,15 @@ class Numerics:
                 f"n1 = {self.n1}: the half grid has {(int(self.n1) + 1) // 2} nodes across; "
                 f"accuracy-{self.accuracy} one-sided stencils need at least {least - 1}"
             )
+        if len(self.grading) != 2 or not all(
+                0.0 <= require_finite("grading", s) < 1.0 for s in self.grading):
+            raise ParameterError(f"grading = {list(self.grading)} must be two numbers in [0, 1)")
+        unknowns = 2 * ((int(self.n1) + 1) // 2 if self.symmetric else int(self.n1)) * int(self.n2)
+        if self.accuracy == SPECTRAL and unknowns > MAX_DENSE_UNKNOWNS:
+            raise ParameterError(
+                f"grid {self.n1} x {self.n2}: collocation would factor a dense {unknowns}^2 "
+                f"Jacobian (at most {MAX_DENSE_UNKNOWNS} unknowns); use fewer nodes or "
+                "finite differences (accuracy 2 or 4)")
         require_positive("eps", self.eps)
         require_positive("newton_tol", self.newton_tol)
         return self
-
-    def refined(self, factor: int = 2) -> Numerics:
-        """The grid with spacing divided by ``factor`` (n − 1 → factor (n − 1))."""
-        return replace(self, n1=factor * (self.n1 - 1) + 1, n2=factor * (self.n2 - 1) + 1)

@@ -3,6 +3,16 @@
 
 Unknowns: the residual displacement (u¹, u²) on an n1 × n2 node grid over (0, l) × (−π/2, −π/2 + θ)
 (or over (0, l/2) with the symmetry rows u¹ = 0, ∂₁u² = 0 on x¹ = l/2), ν_F, and a slack λ.
+The scheme is finite differences of ``accuracy`` 2 or 4, or Chebyshev collocation
+(``accuracy: spectral``, `model.core.chebyshev`: every direction on its Lobatto nodes, the
+derivatives of the interpolant through all of them, Clenshaw–Curtis quadrature, dense LU).
+The finite-difference nodes are uniform, or with ``grading`` (s₁, s₂) clustered toward the
+edges by the smooth map of `model.core.fd.sine_map` per direction (toward x¹ = 0 only on the
+half domain): the corners where a traction edge meets a free edge limit the order on a
+uniform grid (measured at τ_max = 1.5, c = −0.1 with accuracy 4: order ≈ 3.4 in x¹,
+pre-asymptotic in x² up to n2 = 97; graded (0.8, 0.95): order 4 in x¹ and 4.7–5 in x²).
+Collocation has no fixed order: its error falls as a high power of 1/n set by the corner
+singularity (measured ≈ 4.4 in n₁ near 49x25, errors below 1e-7 there).
 Rows (all from the generated module of `derivations.membrane` or `derivations.membrane_kinetic`,
 see `equations_module`):
 
@@ -39,16 +49,21 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+import scipy.linalg as sla
 import scipy.sparse as sps
 import scipy.sparse.linalg as spla
 
+from model.core import chebyshev
 from model.core.errors import ConvergenceError, ParameterError
-from model.core.fd import Grid
+from model.core.fd import SPECTRAL, Grid, sine_map
 from model.core.operator import DiscreteOperator
 from model.core.quadrature import axis_weights, grid_weights
 from model.membrane.scene import Numerics, Scene
 
 CHORD_RATE = 0.1  # a stored factorisation is reused while max|F| falls at least this fast
+ROUNDOFF_STEP = 1e-8  # steps |Δν_F| and max|ΔU|/max|U| below this that no longer halve max|F|
+# are round-off (graded grids: measured 3.5e-11 and 1.4e-10 at a residual floor of 1e-10), so
+# Newton stops there
 
 
 @dataclass
@@ -79,6 +94,24 @@ class Solution:
         return self.op.residual(f"extra_{name}", self.U, nodes, {"nu_F": self.nu_F})
 
 
+class DenseLU:
+    """LAPACK's LU of a dense matrix, with SuperLU's ``solve``: the Jacobian of Chebyshev
+    collocation couples every node of a row and a column of the grid (and all of them through
+    ∂₁∂₂), so it is dense, and dense LU is faster than sparse on it."""
+
+    def __init__(self, A):
+        self.factors = sla.lu_factor(A.toarray(), check_finite=False)
+
+    def solve(self, b):
+        return sla.lu_solve(self.factors, b, check_finite=False)
+
+
+def factorise(A, dense: bool):
+    """LU factors of the bordered Jacobian A: `DenseLU` for collocation, else SciPy's sparse
+    LU."""
+    return DenseLU(A) if dense else spla.splu(A)
+
+
 _MODULES = {}
 
 
@@ -106,8 +139,18 @@ class MembraneProblem:
         self.module = equations_module(self.num.variant, self.num.friction)
         n1 = (self.num.n1 + 1) // 2 if self.num.symmetric else self.num.n1
         upper1 = scene.l / 2 if self.num.symmetric else scene.l
+        self.spectral = self.num.accuracy == SPECTRAL
+        s1, s2 = self.num.grading
+        x1, jac1 = sine_map(0.0, upper1, n1, s1, half=self.num.symmetric)
+        x2, jac2 = sine_map(-math.pi / 2, scene.end, self.num.n2, s2)
+        graded = (s1 > 0 or s2 > 0) and not self.spectral
+        if self.spectral:
+            x1, x2 = chebyshev.nodes(0.0, upper1, n1), chebyshev.nodes(-math.pi / 2, scene.end,
+                                                                       self.num.n2)
         self.grid = Grid((0.0, -math.pi / 2), (upper1, scene.end), (n1, self.num.n2),
+                         nodes=(x1, x2) if graded or self.spectral else (),
                          accuracy=self.num.accuracy)
+        self.jacobians = (jac1, jac2) if graded else None
         Lam, mu = scene.lame
         params = {
             "Lambda": Lam, "mu": mu, "rho": scene.rho, "g": scene.g, "V": scene.V,
@@ -135,8 +178,9 @@ class MembraneProblem:
         if self.num.symmetric:
             self.sym_u1 = g.where(x1="max")  # u1 = 0 on x1 = l/2, corners included
             self.sym_d1u2 = g.where(x1="max", **inner2)  # d1 u2 = 0
-        self.weights = grid_weights(g.axes, self.num.accuracy)
-        self.edge_weights = axis_weights(g.axes[0], self.num.accuracy)  # along x1
+        self.weights = grid_weights(g.axes, self.num.accuracy, self.jacobians)
+        self.edge_weights = axis_weights(g.axes[0], self.num.accuracy,  # along x1
+                                         self.jacobians and self.jacobians[0])
         self.n_rows_pde = sum(len(n) for n, _ in self.blocks)
         if self.num.symmetric:
             self.n_rows_pde += len(self.sym_u1) + len(self.sym_d1u2)
@@ -315,7 +359,9 @@ class MembraneProblem:
         return X + dX, full
 
     def _newton(self, X) -> Solution:
-        """Newton's method; with ``numerics.reuse_factorisation`` the LU factors of the
+        """Newton's method, converged when |Δν_F| and max|ΔU|/max|U| are below ``newton_tol``,
+        or below `ROUNDOFF_STEP` with max|F| at its round-off floor; with
+        ``numerics.reuse_factorisation`` the LU factors of the
         Jacobian are kept while each step lowers max|F| by at least ``CHORD_RATE`` (chord
         steps, one solve with the stored factors), and recomputed otherwise."""
         n = self.op.size
@@ -332,7 +378,7 @@ class MembraneProblem:
             fresh = (lu is None or not self.num.reuse_factorisation
                      or history[-1] > CHORD_RATE * history[-2])
             if fresh:
-                lu = spla.splu(self.full_jacobian(X))
+                lu = factorise(self.full_jacobian(X), self.spectral)
             dX = lu.solve(-F)
             if fresh:
                 X, F = self._damped(X, dX, history[-1])
@@ -340,7 +386,9 @@ class MembraneProblem:
                 X = X + dX
                 F = self.full_residual(X)
             dU = np.max(np.abs(dX[:n])) / max(np.max(np.abs(X[:n])), 1e-300)
-            if abs(dX[n]) < self.num.newton_tol and dU < self.num.newton_tol:
+            stalled = np.max(np.abs(F)) > 0.5 * history[-1]  # the step no longer lowers |F|
+            if (abs(dX[n]) < self.num.newton_tol and dU < self.num.newton_tol) or (
+                    stalled and abs(dX[n]) < ROUNDOFF_STEP and dU < ROUNDOFF_STEP):
                 history.append(float(np.max(np.abs(F))))
                 nus.append(float(X[n]))
                 U, nu_F, lam = self._split(X)

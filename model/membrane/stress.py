@@ -37,6 +37,15 @@ def with_numerics(cfg: dict, overrides: dict) -> dict:
     return {**cfg, "membrane": {**m, "numerics": {**m["numerics"], **overrides}}}
 
 
+def sequence_text(sequence: dict) -> str:
+    """A grid sequence of ``stress.membrane.grids`` as the ``value`` column: its scheme (and
+    grading) and its grids, e.g. "spectral 33x17 -> 41x21 -> 49x25"."""
+    grading = sequence.get("grading")
+    scheme = str(sequence["accuracy"]) + (f" graded {grading[0]:g},{grading[1]:g}"
+                                          if grading else "")  # fmt: skip
+    return f"{scheme} {grid_text(sequence['grids'])}"
+
+
 def scenes(cfg: dict):
     """(sweep, path, value as text, scene overrides, numerics overrides) of every scene; paths
     and sweeps in the sorted order of their names (a job's configuration file sorts its
@@ -51,9 +60,9 @@ def scenes(cfg: dict):
             yield "capstan", path, number(t), {"c": p["c"], "tau_max": t, "rho": 0.0,
                                                "V": 0.0}, on_path  # fmt: skip
         if not p["belt_at_c0"]:  # the belt path has no grid
-            for grids in s["grids"]:
-                yield "grids", path, grid_text(grids), {"c": p["c"]}, {
-                    **on_path, "grids": grids, "max_refinements": 0}  # fmt: skip
+            for sequence in s["grids"]:
+                yield "grids", path, sequence_text(sequence), {"c": p["c"]}, {
+                    **on_path, **sequence, "max_refinements": 0}  # fmt: skip
     for c in s["c"]:
         yield "c", "2d", number(c), {"c": c}, {"belt_at_c0": False}
 
