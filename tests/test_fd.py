@@ -259,3 +259,45 @@ def test_fourth_order_stencils_exact_on_quartics_and_fourth_order(order, graded)
     orders = np.log2(np.array(errors[1]) / np.array(errors[2]))
     # (the 6-node closures of ∂² are fifth order at the ends: measured 4.99)
     assert abs(orders[2] - 4) < 0.3 and np.all(orders > 3.7), f"orders (end, next, mid) {orders}"
+
+
+def test_chebyshev_derivatives_and_weights_are_exact_on_polynomials_of_degree_n_minus_1():
+    """The collocation matrices differentiate, and Clenshaw-Curtis integrates, the interpolant
+    through all n Lobatto nodes: exact for degree n - 1, on any interval."""
+    from model.core import chebyshev
+
+    x = chebyshev.nodes(-0.3, 1.7, 12)
+    p = np.polynomial.Polynomial(np.linspace(1.0, -2.0, 12))  # degree 11
+    for order in (0, 1, 2):
+        D = chebyshev.differentiation_matrix(x, order)
+        assert np.allclose(D @ p(x), p.deriv(order)(x), rtol=0, atol=1e-9 * np.abs(p(x)).max())
+    w = chebyshev.clenshaw_curtis_weights(x)
+    assert w @ p(x) == pytest.approx(p.integ()(1.7) - p.integ()(-0.3), rel=1e-12)
+    assert w @ np.exp(x) == pytest.approx(np.exp(1.7) - np.exp(-0.3), rel=1e-12)  # spectral
+
+
+def test_collocation_grids_need_the_lobatto_nodes():
+    from model.core import chebyshev
+    from model.core.fd import SPECTRAL
+
+    good = chebyshev.nodes(0.0, 1.0, 9)
+    grid = Grid((0.0,), (1.0,), (9,), nodes=(good,), accuracy=SPECTRAL)
+    assert np.allclose(grid.derivative((0, 0)) @ good**3, 6 * good)
+    with pytest.raises(ValueError, match="Lobatto"):
+        Grid((0.0,), (1.0,), (9,), accuracy=SPECTRAL)  # uniform nodes
+    with pytest.raises(ValueError, match="Lobatto"):
+        chebyshev.differentiation_matrix(np.linspace(0.0, 1.0, 9), 1)
+
+
+def test_sine_map_half_is_the_first_half_of_the_full_map():
+    from model.core.fd import sine_map
+    from model.core.quadrature import axis_weights
+
+    x, jac = sine_map(0.0, 2.0, 17, 0.8)
+    half, half_jac = sine_map(0.0, 1.0, 9, 0.8, half=True)
+    assert np.allclose(x[:9], half) and np.allclose(jac[:9] / 2, half_jac)
+    errors = []
+    for n in (17, 33, 65):
+        nodes, jacobian = sine_map(0.0, 1.0, n, 0.8)
+        errors.append(abs(axis_weights(nodes, 4, jacobian) @ np.exp(nodes) - (np.e - 1)))
+    assert errors[1] / errors[2] > 12  # fourth order in the mapped variable

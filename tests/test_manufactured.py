@@ -9,7 +9,8 @@ the interior nodes, on the boundary nodes of each kind (face, edge, corner) for 
 equations, and on each boundary's face nodes of each kind for the boundary rows. The observed
 order log2(e_h / e_{h/2}) on the two finest grids must be within 0.2 of 2 for the second-order
 stencils, within 0.3 of 4 for the fourth-order ones (cases labelled p4: the kinetic membrane,
-the default equations); the failure message lists every measured order. A row whose error is
+the default equations); the failure message lists every measured order. Chebyshev
+collocation (label spectral) has no order: its errors must fall by 1e4 and end below 1e-8. A row whose error is
 at rounding level on every grid (a Dirichlet row, u itself) is reported as exact. The fields
 have no symmetry at the boundaries (a field even about a face makes the leading one-sided
 error vanish there and shows third order).
@@ -28,7 +29,8 @@ import sympy as sp
 from derivations.generate import TARGETS
 from derivations.jet import EquationSet
 from derivations.readings import READINGS as MEMBRANE_READINGS
-from model.core.fd import Grid
+from model.core import chebyshev
+from model.core.fd import SPECTRAL, Grid
 from model.core.operator import DiscreteOperator
 
 KIND = {2: ("interior", "face", "corner"), 3: ("interior", "face", "edge", "corner")}
@@ -169,6 +171,20 @@ for _variant in ("derived", "printed"):
             extras=("f3",),
         )
     )
+    CASES.append(  # Chebyshev collocation on the default equations
+        Case(
+            f"membrane_{_variant}_kinetic",
+            (0.0, -np.pi / 2),
+            (MEMBRANE_PARAMS["l"], 0.0),
+            (4, 4),
+            _membrane_fields,
+            MEMBRANE_PARAMS,
+            MEMBRANE_FACES,
+            extras=("derived_balance_friction", "f3", "strain_12"),
+            label="spectral",
+            accuracy=SPECTRAL,
+        )
+    )
     CASES.append(  # the fourth-order scheme on the default equations
         Case(
             f"membrane_{_variant}_kinetic",
@@ -261,7 +277,11 @@ def _grid(case, refinement):
     shape = tuple(
         m * 2**refinement + (0 if p else 1) for m, p in zip(case.intervals, periodic, strict=True)
     )
-    return Grid(case.lower, case.upper, shape, periodic, accuracy=case.accuracy)
+    nodes = ()
+    if case.accuracy == SPECTRAL:
+        nodes = tuple(chebyshev.nodes(lo, hi, n)
+                      for lo, hi, n in zip(case.lower, case.upper, shape, strict=True))
+    return Grid(case.lower, case.upper, shape, periodic, nodes, accuracy=case.accuracy)
 
 
 @functools.cache
@@ -324,13 +344,29 @@ def measure_orders(case, refinements=3):
 def test_observed_order(case):
     """Every generated row, at every node kind, converges at the scheme's order: 2 ± 0.2 for
     the second-order stencils, 4 ± 0.3 for the fourth-order ones (on the finest pair)."""
-    _, orders = measure_orders(case)
+    errors, orders = measure_orders(case)
+    if case.accuracy == SPECTRAL:
+        check_spectral(case, errors)
+        return
     slack = 0.2 if case.accuracy == 2 else 0.3
     bad = {k: o for k, o in orders.items() if o != "exact" and abs(o[-1] - case.accuracy) > slack}
     report = "\n".join(f"  {k}: {o}" for k, o in sorted(orders.items()))
     assert not bad, (f"{case.id}: observed orders off {case.accuracy} by > {slack}: {bad}\n"
                      f"all orders:\n{report}")  # fmt: skip
     assert any(o != "exact" for o in orders.values()), f"{case.id}: nothing was measured"
+
+
+def check_spectral(case, errors):
+    """Collocation has no fixed order: on 5, 9, 17 Lobatto nodes per direction every row's
+    error (relative to 1 + max|truth|) must fall by at least 1e4 and end below 1e-8 (the
+    fields are entire: the error falls faster than any power of 1/n)."""
+    bad = {}
+    for label, es in errors.items():
+        e = np.array([v / scale for v, scale in es])
+        if not (e[-1] < 1e-8 and (e[-1] < 1e-13 or e[0] / e[-1] > 1e4)):
+            bad[label] = e.tolist()
+    assert not bad, f"{case.id}: collocation errors not spectrally small: {bad}"
+    assert errors, f"{case.id}: nothing was measured"
 
 
 def test_every_generated_target_has_a_case():
