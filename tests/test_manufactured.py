@@ -10,8 +10,9 @@ equations, and on each boundary's face nodes of each kind for the boundary rows.
 order log2(e_h / e_{h/2}) on the two finest grids must be within 0.2 of 2 for the second-order
 stencils, within 0.3 of 4 for the fourth-order ones (cases labelled p4: the kinetic membrane,
 the default equations); the failure message lists every measured order. Chebyshev
-collocation (label spectral) has no order: its errors must fall by 1e4 and end below 1e-8. A row whose error is
-at rounding level on every grid (a Dirichlet row, u itself) is reported as exact. The fields
+collocation (label spectral) has no order: its errors must fall by 1e4 and end below 1e-8. A
+row whose error is at rounding level on every grid (a Dirichlet row, u itself) is reported as
+exact. The fields
 have no symmetry at the boundaries (a field even about a face makes the leading one-sided
 error vanish there and shows third order).
 """
