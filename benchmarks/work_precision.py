@@ -3,15 +3,18 @@ representative scenes of ``work_precision`` in the configuration (Sections 2.3 a
 
     python benchmarks/work_precision.py membrane|foundation [--config FILE] --out CSV
 
-Membrane (ν_F): per scene and method (accuracy 2 or 4 of the finite differences and the
-quadrature, `model.core.fd`), every grid of the method's halving sequence is solved from the
-default initial guess ``repeats`` times; the time is the median, the error |ν_F − ν*|. The
-``<method>+richardson`` rows combine three consecutive grids: the Richardson value of
-`model.membrane.products.richardson` (observed order, clamped), at the cost of the three
-solves. ν* is the Richardson limit of the ``reference`` sequence, with its own error estimate
-(a scene may name its own ``reference``; the rows whose error is below 3× it are not resolved
-by the reference: ``resolved`` false). The operating point is the configured finest grid at the
-configured accuracy: the value the products report (they pay for the coarser grids too).
+Membrane (ν_F): per scene and method (finite differences of accuracy 2 or 4 on uniform or
+graded nodes, or Chebyshev collocation, `model.core.fd`), every grid of the method's sequence
+is solved from the default initial guess ``repeats`` times; the time is the median, the error
+|ν_F − ν*|. The ``<method>+richardson`` rows (finite differences) combine three consecutive
+grids: the Richardson value of `model.membrane.products.richardson` (observed order, clamped),
+at the cost of the three solves; the ``<method>+sequence`` rows (collocation) are the finest
+of three consecutive grids at the cost of the three, what the products pay for a value with
+its estimate. ν* is the Richardson limit (finite differences) or the finest value
+(collocation) of the ``reference`` sequence, with its own error estimate (a scene may name its
+own ``reference`` and its ``methods``; the rows whose error is below 3× the reference's are not
+resolved by it: ``resolved`` false). The operating point is the configured finest grid with the
+configured scheme: the value the products report (they pay for the coarser grids too).
 
 Foundation (‖u‖_L²(ω) and the shear resultant): per scene and θ-grid (the clustered spectral
 grid of the figures, the uniform finite-difference grid), the solves of its sequence of
@@ -39,6 +42,7 @@ import pandas as pd
 from model.core import config as configuration
 from model.core.convergence import observed_order, richardson_error, richardson_limit
 from model.core.errors import ParameterError
+from model.core.fd import SPECTRAL
 from model.core.products import write_csv
 from model.membrane.products import richardson, scene_from
 from model.membrane.scene import Numerics
@@ -63,56 +67,75 @@ def timed(fn, repeats: int):
     return statistics.median(times), result
 
 
-def extrapolate(values, accuracy):
-    """(limit, error estimate) of the last three values of a halving sequence."""
-    err, p = richardson(values, accuracy)
-    if p == 0.0:  # not monotone: no extrapolation, the largest difference as the error
+def extrapolate(values, accuracy, grids=None):
+    """(limit, error estimate) of the last three values of a sequence: the Richardson limit of
+    a halving finite-difference sequence; the finest value of a collocation sequence (with
+    `richardson`'s estimate)."""
+    err, p = richardson(values, accuracy, grids)
+    if accuracy == SPECTRAL or p == 0.0:  # collocation, or not monotone: no extrapolation
         return float(values[-1]), err
     return richardson_limit((2.0, 1.0), values[-2:], p), richardson_error((2.0, 1.0),
                                                                            values[-2:], p)
 
 
-def membrane_numerics(cfg: dict, scene_spec: dict, accuracy: int, grid) -> Numerics:
+def membrane_numerics(cfg: dict, scene_spec: dict, method: dict, grid) -> Numerics:
+    """The configured numerics with the scene's friction and the method's scheme (accuracy,
+    grading) on one grid."""
     base = {k: v for k, v in cfg["membrane"]["numerics"].items()
             if k in {f.name for f in dataclasses.fields(Numerics)}}  # fmt: skip
     base.update({k: v for k, v in scene_spec.items() if k in base})
-    return Numerics(**{**base, "accuracy": accuracy, "n1": grid[0], "n2": grid[1]}).check()
+    return Numerics(**{**base, "accuracy": method["accuracy"],
+                       "grading": method.get("grading", (0.0, 0.0)),
+                       "n1": grid[0], "n2": grid[1]}).check()  # fmt: skip
+
+
+def grid_label(grids) -> str:
+    return " -> ".join(f"{a}x{b}" for a, b in grids)
 
 
 def membrane(cfg: dict) -> pd.DataFrame:
+    """The membrane rows (module docstring): per scene, every method of its ``methods`` (default
+    all), and the three-grid combinations: ``+richardson`` (finite differences, the Richardson
+    value) or ``+sequence`` (collocation, the finest value with its estimate, what the products
+    report)."""
     wp = cfg["work_precision"]
     repeats = int(wp["repeats"])
-    operating = [tuple(g) for g in cfg["membrane"]["numerics"]["grids"]]
-    operating_accuracy = cfg["membrane"]["numerics"]["accuracy"]
+    numerics = cfg["membrane"]["numerics"]
+    operating = (tuple(numerics["grids"][-1]), numerics["accuracy"],
+                 tuple(numerics.get("grading", (0.0, 0.0))))
     rows = []
     for name, spec in wp["membrane"]["scenes"].items():
         ref_spec = spec.get("reference", wp["membrane"]["reference"])
-        spec = {k: v for k, v in spec.items() if k != "reference"}
+        methods = spec.get("methods", list(wp["membrane"]["methods"]))
+        spec = {k: v for k, v in spec.items() if k not in ("reference", "methods")}
         scene = scene_from(cfg, **{k: v for k, v in spec.items() if k != "friction"})
-        ref_values = [solve(scene, membrane_numerics(cfg, spec, ref_spec["accuracy"], g)).nu_F
-                      for g in ref_spec["grids"]]  # fmt: skip
-        reference, ref_error = extrapolate(ref_values, ref_spec["accuracy"])
+        ref_grids = [tuple(g) for g in ref_spec["grids"]]
+        ref_values = [solve(scene, membrane_numerics(cfg, spec, ref_spec, g)).nu_F
+                      for g in ref_grids]  # fmt: skip
+        reference, ref_error = extrapolate(ref_values, ref_spec["accuracy"], ref_grids)
         log.info("%s: reference nu_F = %.10f ± %.1e", name, reference, ref_error)
-        ref_text = (f"Richardson limit of accuracy {ref_spec['accuracy']} on "
-                    + " -> ".join(f"{a}x{b}" for a, b in ref_spec["grids"]))  # fmt: skip
-        for method, m in wp["membrane"]["methods"].items():
-            values, times = [], []
-            for grid in m["grids"]:
-                num = membrane_numerics(cfg, spec, m["accuracy"], grid)
+        kind = ("finest value" if ref_spec["accuracy"] == SPECTRAL
+                else "Richardson limit")  # fmt: skip
+        ref_text = f"{kind} of accuracy {ref_spec['accuracy']} on {grid_label(ref_grids)}"
+        for method in methods:
+            m = wp["membrane"]["methods"][method]
+            scheme = (m["accuracy"], tuple(m.get("grading", (0.0, 0.0))))
+            values, times, grids = [], [], [tuple(g) for g in m["grids"]]
+            for grid in grids:
+                num = membrane_numerics(cfg, spec, m, grid)
                 seconds, sol = timed(lambda num=num, sc=scene: solve(sc, num), repeats)
                 values.append(sol.nu_F)
                 times.append(seconds)
-                rows.append({"scene": name, "method": method, "grid": f"{grid[0]}x{grid[1]}",
+                rows.append({"scene": name, "method": method, "grid": grid_label([grid]),
                              "seconds": seconds, "value": sol.nu_F,
-                             "operating_point": tuple(grid) == operating[-1]
-                             and m["accuracy"] == operating_accuracy})  # fmt: skip
+                             "operating_point": (grid, *scheme) == operating})  # fmt: skip
                 log.info("%s %s %s: %.3f s, nu_F = %.10f", name, method, rows[-1]["grid"],
                          seconds, sol.nu_F)  # fmt: skip
+            combined = "sequence" if m["accuracy"] == SPECTRAL else "richardson"
             for k in range(2, len(values)):
-                value, _ = extrapolate(values[k - 2 : k + 1], m["accuracy"])
-                grids = [tuple(g) for g in m["grids"][k - 2 : k + 1]]
-                rows.append({"scene": name, "method": f"{method}+richardson",
-                             "grid": " -> ".join(f"{a}x{b}" for a, b in grids),
+                value, _ = extrapolate(values[k - 2 : k + 1], m["accuracy"], grids[k - 2 : k + 1])
+                rows.append({"scene": name, "method": f"{method}+{combined}",
+                             "grid": grid_label(grids[k - 2 : k + 1]),
                              "seconds": sum(times[k - 2 : k + 1]), "value": value,
                              "operating_point": False})  # fmt: skip
         for row in rows:

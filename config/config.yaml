@@ -201,15 +201,19 @@ work_precision:
     scenes:               # overrides of membrane.scene (and of numerics.friction)
       barrel: {tau_max: 2.0, c: 0.1}
       saddle: {tau_max: 1.5, c: -0.1}
-      law8:               # (8) converges at order 1-2 only: its reference is second order
-        tau_max: 1.5
+      law8:               # (8) converges at order 1-2 only: its reference is second order,
+        tau_max: 1.5        # and only the finite differences are compared on it
         c: 0.0
         friction: law8
+        methods: [p2, p4]
         reference: {accuracy: 2, grids: [[257, 49], [513, 97], [1025, 193]]}
-    methods:              # accuracy of the finite differences and quadrature; halving grids
-      p2: {accuracy: 2, grids: [[33, 7], [65, 13], [129, 25], [257, 49], [513, 97]]}
+    methods:              # scheme (accuracy, grading) and grid sequence: finite differences
+      p2: {accuracy: 2, grids: [[33, 7], [65, 13], [129, 25], [257, 49], [513, 97]]}  # halving
       p4: {accuracy: 4, grids: [[25, 7], [49, 13], [97, 25], [193, 49]]}
-    reference: {accuracy: 4, grids: [[97, 25], [193, 49], [385, 97]]}  # Richardson limit
+      p4_graded: {accuracy: 4, grading: [0.8, 0.95], grids: [[33, 9], [65, 17], [129, 33]]}
+      spectral: {accuracy: spectral, grids: [[17, 9], [25, 13], [33, 17], [41, 21], [49, 25],
+                                             [65, 33]]}   # collocation: more nodes in both
+    reference: {accuracy: spectral, grids: [[65, 33], [81, 41], [97, 49]]}  # the finest value
   foundation:
     scenes:               # one scene of each figure: overrides of foundation.scene
       figure8: {E_bar: 100.0}

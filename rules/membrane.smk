@@ -10,17 +10,24 @@ MEMBRANE_FIGURES = ["figure4", "figure5", "figure6", "figure7", "sensitivity"]
 MEMBRANE_VARIANTS = sorted(config["membrane"]["variants"])
 MEMBRANE_CODE = SECTION_CODE["membrane"]
 SECTION_2_3 = "Section 2.3: the membrane on a rigid surface (Figures 4-7)"
-MEMBRANE_JOBS = {}  # job -> product
-for _name in MEMBRANE_PRODUCTS:
-    MEMBRANE_JOBS[_name] = _name
-    product_job(_name, [_name])
-for _variant in MEMBRANE_VARIANTS:
-    for _name in MEMBRANE_FIGURES:
-        _job = f"variants/{_variant}/{_name}"
-        MEMBRANE_JOBS[_job] = _name
-        product_job(_job, [_name], membrane_variant_config(config, _variant))
-FIGURE_JOBS.update({job: Drawing(name, SECTION_2_3, job) for job, name in MEMBRANE_JOBS.items()
-                    if name != "values"})  # fmt: skip
+CURVATURE = ("figure7", "figure6")  # one job: Figure 6's scenes are Figure 7's, solved once
+MEMBRANE_JOBS = {}  # job -> product (figure6, figure7: the data job "<prefix>figure6_figure7")
+CURVATURE_JOBS = {}  # prefix ("" or "variants/<v>/") -> the rule computing its Figures 6, 7
+for _prefix, _values, _rule in [
+    ("", config, "membrane_curvature_data"),
+    *[(f"variants/{_v}/", membrane_variant_config(config, _v), f"membrane_curvature_data_{_v}")
+      for _v in MEMBRANE_VARIANTS],
+]:
+    for _name in MEMBRANE_PRODUCTS if not _prefix else MEMBRANE_FIGURES:
+        MEMBRANE_JOBS[f"{_prefix}{_name}"] = _name
+        if _name not in CURVATURE:
+            product_job(f"{_prefix}{_name}", [_name], _values)
+    product_job(f"{_prefix}figure6_figure7", list(CURVATURE), _values)
+    CURVATURE_JOBS[_prefix] = _rule
+FIGURE_JOBS.update({
+    job: Drawing(name, SECTION_2_3, job.replace(name, "figure6_figure7") if name in CURVATURE
+                 else job)
+    for job, name in MEMBRANE_JOBS.items() if name != "values"})  # fmt: skip
 
 
 rule membrane_data:
@@ -33,7 +40,7 @@ rule membrane_data:
         report("results/{job}.csv", caption="report/membrane.rst", category=SECTION_2_3,
                subcategory=lambda w: "data" if w.job in MEMBRANE_PRODUCTS else "variants"),
     wildcard_constraints:
-        job="|".join(sorted(MEMBRANE_JOBS)),
+        job="|".join(sorted(j for j, n in MEMBRANE_JOBS.items() if n not in CURVATURE)),
     log:
         "logs/{job}.log",
     benchmark:
@@ -46,6 +53,34 @@ rule membrane_data:
     shell:
         "python -m model run {params.product} --config {input.cfg:q} --out {output:q} "
         "2> {log:q}"
+
+
+for _prefix, _rule in CURVATURE_JOBS.items():
+
+    rule:
+        # Figures 7 and 6 in one process (model.membrane.products.remembered)
+        name:
+            _rule
+        input:
+            code=MEMBRANE_CODE,
+            cfg=f"results/config/{_prefix}figure6_figure7.json",
+        output:
+            fig7=report(f"results/{_prefix}figure7.csv", caption="report/membrane.rst",
+                        category=SECTION_2_3, subcategory="variants" if _prefix else "data"),
+            fig6=report(f"results/{_prefix}figure6.csv", caption="report/membrane.rst",
+                        category=SECTION_2_3, subcategory="variants" if _prefix else "data"),
+        log:
+            f"logs/{_prefix}figure6_figure7.log",
+        benchmark:
+            f"logs/benchmarks/{_rule}/figure6_figure7.tsv"
+        conda:
+            "../envs/paper.yaml"
+        threads: 1
+        resources:
+            mem_mb=2000,
+        shell:
+            "python -m model run figure7 figure6 --config {input.cfg:q} --out {output.fig7:q} "
+            "--out {output.fig6:q} 2> {log:q}"
 
 
 rule values_json:

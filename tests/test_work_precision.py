@@ -33,14 +33,19 @@ def test_membrane_errors_fall_with_the_grid():
     cfg["work_precision"]["membrane"] = {
         "scenes": {"barrel": {"tau_max": 2.0, "c": 0.1}},
         "methods": {"p2": {"accuracy": 2, "grids": [[17, 5], [33, 9], [65, 17]]},
-                    "p4": {"accuracy": 4, "grids": [[13, 7], [25, 13], [49, 25]]}},
-        "reference": {"accuracy": 4, "grids": [[49, 13], [97, 25], [193, 49]]},
+                    "p4": {"accuracy": 4, "grading": [0.8, 0.95],
+                           "grids": [[13, 7], [25, 13], [49, 25]]},
+                    "spectral": {"accuracy": "spectral", "grids": [[9, 5], [13, 7], [17, 9]]}},
+        "reference": {"accuracy": "spectral", "grids": [[33, 17], [41, 21], [49, 25]]},
     }  # fmt: skip
     table = work_precision.membrane(cfg)
-    single = table[~table["method"].str.endswith("richardson") & table["resolved"]]
+    single = table[~table["method"].str.contains("+", regex=False) & table["resolved"]]
     assert (single.groupby("method").size() >= 2).all(), "the reference resolves too little"
     falls(single, ["scene", "method"])
-    assert set(table["method"]) == {"p2", "p4", "p2+richardson", "p4+richardson"}
+    assert set(table["method"]) == {"p2", "p4", "spectral", "p2+richardson", "p4+richardson",
+                                    "spectral+sequence"}
+    assert table["operating_point"].sum() == 0  # 49x25 collocation is not among the methods'
+    assert (table["reference_error"] < 1e-7).all()
     assert (table["seconds"] > 0).all() and table["platform"].notna().all()
     draw(table)
 

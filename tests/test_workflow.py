@@ -45,7 +45,7 @@ def test_whole_dag_builds():
     the foundation rules' "{figure}" directory once broke it, and --lint does not see that)."""
     planned = planned_rules(ROOT, "--forceall")
     assert {"foundation_data", "foundation_data_a0", "foundation_grid_study", "job_config",
-            "membrane_data", "experiment_data", "figure", "notebook",
+            "membrane_data", "membrane_curvature_data", "experiment_data", "figure", "notebook",
             "work_precision_data", "forensics_data", "chart_chunk", "chart_merge",
             "chart_error", "chart_figure"} <= planned, planned  # fmt: skip
 

@@ -201,6 +201,11 @@ class Grid:
             out = sps.kron(out, f, format="csr")
         return sps.csr_matrix(out)
 
+    @functools.lru_cache(maxsize=64)  # noqa: B019 (the grid is frozen and hashable)
+    def dense_derivative(self, index: tuple[int, ...]) -> np.ndarray:
+        """`derivative` as a dense array (collocation: its factors are dense anyway)."""
+        return self.derivative(index).toarray()
+
     def multi_index(self, flat) -> tuple[np.ndarray, ...]:
         """Per-direction node indices of flat node numbers."""
         return np.unravel_index(np.asarray(flat), self.shape)

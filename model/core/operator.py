@@ -101,10 +101,19 @@ class DiscreteOperator:
         ``jets`` = ``self.jets(U)`` if already computed."""
         return self._call(key, "residual", U, nodes, params, jets)
 
-    def jacobian(self, key: str, U, nodes, params=None, jets=None) -> sps.csr_matrix:
-        """∂(residual key at nodes)/∂U = Σ_m diag(∂R/∂jet_m) D_m[nodes, :], per unknown block."""
+    def jacobian(self, key: str, U, nodes, params=None, jets=None, dense: bool = False):
+        """∂(residual key at nodes)/∂U = Σ_m diag(∂R/∂jet_m) D_m[nodes, :], per unknown block:
+        CSR, or with ``dense`` an ndarray (for collocation, whose D_m are dense: assembling
+        them sparse costs more than the dense LU, measured 0.17 s against 0.04 s on 49x25)."""
         nodes = np.asarray(nodes)
         coeffs = self._call(key, "jacobian", U, nodes, params, jets)
+        if dense:
+            out = np.zeros((len(nodes), self.size))
+            for name, c in coeffs.items():
+                k, index = self._jet_of[name]
+                cols = slice(k * self.grid.size, (k + 1) * self.grid.size)
+                out[:, cols] += np.asarray(c)[:, None] * self.grid.dense_derivative(index)[nodes]
+            return out
         blocks = [None] * self.n_unknowns
         for name, c in coeffs.items():
             k, index = self._jet_of[name]

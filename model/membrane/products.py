@@ -13,6 +13,8 @@ grid's ν_F is converged to.
 Scenes of a scan are solved in order: the coarsest grid's Newton iteration is seeded by the
 previous scene's solution (continuation in τ_max, ϱ, c), every finer grid's by the coarser
 grid's solution (interpolated; measured to need fewer iterations than the neighbour scene).
+A process solves each (scene, numerics) once (`remembered`): the workflow computes Figures 7
+and 6 in one job, and Figure 6's scenes are Figure 7's.
 
 With the kinetic friction reading, the derived variant and balance and ``numerics.belt_at_c0``,
 a scene with c = 0 is answered by the belt equation (`model.membrane.belt`): the 2-D problem
@@ -249,11 +251,24 @@ def answer(scene: Scene, plan: Plan, seeds=()) -> GridResult:
     return nu_F_on_grids(scene, plan, seeds)
 
 
+_ANSWERED: dict = {}  # (scene, plan) -> GridResult of this process's scans (`remembered`)
+
+
+def remembered(scene: Scene, plan: Plan, seeds=()) -> GridResult:
+    """`answer`, solved once per process for each (scene, plan): Figure 6's scenes are Figure
+    7's, and one job computing both (``python -m model run figure7 figure6``) solves them
+    once. A scene met again keeps the first scan's value (its Newton seeds were that scan's;
+    a separate run differs by the Newton tolerance)."""
+    if (scene, plan) not in _ANSWERED:
+        _ANSWERED[scene, plan] = answer(scene, plan, seeds)
+    return _ANSWERED[scene, plan]
+
+
 def _scan(cfg, rows) -> pd.DataFrame:
     plan = plan_from(cfg)
     out, seeds = [], ()
     for extra, scene_kw in rows:
-        r = answer(scene_from(cfg, **scene_kw), plan, seeds)
+        r = remembered(scene_from(cfg, **scene_kw), plan, seeds)
         seeds = r.solutions
         out.append({**extra, "nu_F": r.nu_F, "nu_F_error": r.nu_F_error,
                     "observed_order": r.order, "asymptotic": r.asymptotic,
@@ -344,11 +359,12 @@ def values(cfg: dict) -> pd.DataFrame:
     p1, p2 = (int(n) for n in m["paper_grid"])
     n1 = p1 + 1 if plan.numerics.symmetric and p1 % 2 == 0 else p1
     paper_grids = ((n1 - 1) // 4 + 1, (p2 - 1) // 4 + 1), ((n1 - 1) // 2 + 1, (p2 - 1) // 2 + 1)
-    paper = nu_F_on_grids(scene, replace(plan, grids=paper_grids + ((n1, p2),),
-                                         max_refinements=0))
+    paper = nu_F_on_grids(scene, replace(
+        plan, numerics=replace(plan.numerics, accuracy=2, grading=(0.0, 0.0)),
+        grids=paper_grids + ((n1, p2),), max_refinements=0))
     add_result("baseline_nu_F_paper_grid", paper,
-               f"the paper's {p1}x{p2} grid ({n1} nodes across for one on x1 = l/2; coarser "
-               "grids' spacing ratio ~2)")
+               f"second-order differences on the paper's {p1}x{p2} grid ({n1} nodes across for "
+               "one on x1 = l/2; coarser grids' spacing ratio ~2)")
     for variant in m.get("variants", {}):
         variant_plan = plan_from(variant_config(cfg, variant))
         add_result(f"baseline_nu_F_{variant}", nu_F_on_grids(scene, variant_plan),

@@ -3,16 +3,8 @@
 
 Unknowns: the residual displacement (u¹, u²) on an n1 × n2 node grid over (0, l) × (−π/2, −π/2 + θ)
 (or over (0, l/2) with the symmetry rows u¹ = 0, ∂₁u² = 0 on x¹ = l/2), ν_F, and a slack λ.
-The scheme is finite differences of ``accuracy`` 2 or 4, or Chebyshev collocation
-(``accuracy: spectral``, `model.core.chebyshev`: every direction on its Lobatto nodes, the
-derivatives of the interpolant through all of them, Clenshaw–Curtis quadrature, dense LU).
-The finite-difference nodes are uniform, or with ``grading`` (s₁, s₂) clustered toward the
-edges by the smooth map of `model.core.fd.sine_map` per direction (toward x¹ = 0 only on the
-half domain): the corners where a traction edge meets a free edge limit the order on a
-uniform grid (measured at τ_max = 1.5, c = −0.1 with accuracy 4: order ≈ 3.4 in x¹,
-pre-asymptotic in x² up to n2 = 97; graded (0.8, 0.95): order 4 in x¹ and 4.7–5 in x²).
-Collocation has no fixed order: its error falls as a high power of 1/n set by the corner
-singularity (measured ≈ 4.4 in n₁ near 49x25, errors below 1e-7 there).
+The scheme and its nodes: `model.membrane.grid` (finite differences of ``accuracy`` 2 or 4
+on uniform or graded nodes, or Chebyshev collocation).
 Rows (all from the generated module of `derivations.membrane` or `derivations.membrane_kinetic`,
 see `equations_module`):
 
@@ -49,21 +41,19 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.linalg as sla
 import scipy.sparse as sps
-import scipy.sparse.linalg as spla
 
-from model.core import chebyshev
 from model.core.errors import ConvergenceError, ParameterError
-from model.core.fd import SPECTRAL, Grid, sine_map
+from model.core.fd import SPECTRAL, Grid
 from model.core.operator import DiscreteOperator
 from model.core.quadrature import axis_weights, grid_weights
+from model.membrane.grid import factorise, membrane_grid
 from model.membrane.scene import Numerics, Scene
 
 CHORD_RATE = 0.1  # a stored factorisation is reused while max|F| falls at least this fast
-ROUNDOFF_STEP = 1e-8  # steps |Δν_F| and max|ΔU|/max|U| below this that no longer halve max|F|
-# are round-off (graded grids: measured 3.5e-11 and 1.4e-10 at a residual floor of 1e-10), so
-# Newton stops there
+ROUNDOFF_NU, ROUNDOFF_STEP = 1e-10, 1e-8  # steps |Δν_F| and max|ΔU|/max|U| below these that
+# no longer halve max|F| are round-off (graded grids: measured 3.5e-11 and 1.4e-10 at a
+# residual floor of 1e-10), so Newton stops there
 
 
 @dataclass
@@ -94,24 +84,6 @@ class Solution:
         return self.op.residual(f"extra_{name}", self.U, nodes, {"nu_F": self.nu_F})
 
 
-class DenseLU:
-    """LAPACK's LU of a dense matrix, with SuperLU's ``solve``: the Jacobian of Chebyshev
-    collocation couples every node of a row and a column of the grid (and all of them through
-    ∂₁∂₂), so it is dense, and dense LU is faster than sparse on it."""
-
-    def __init__(self, A):
-        self.factors = sla.lu_factor(A.toarray(), check_finite=False)
-
-    def solve(self, b):
-        return sla.lu_solve(self.factors, b, check_finite=False)
-
-
-def factorise(A, dense: bool):
-    """LU factors of the bordered Jacobian A: `DenseLU` for collocation, else SciPy's sparse
-    LU."""
-    return DenseLU(A) if dense else spla.splu(A)
-
-
 _MODULES = {}
 
 
@@ -137,20 +109,9 @@ class MembraneProblem:
                 "rigid motion no row fixes (law (8) fixes it weakly); use symmetric: true"
             )
         self.module = equations_module(self.num.variant, self.num.friction)
-        n1 = (self.num.n1 + 1) // 2 if self.num.symmetric else self.num.n1
         upper1 = scene.l / 2 if self.num.symmetric else scene.l
         self.spectral = self.num.accuracy == SPECTRAL
-        s1, s2 = self.num.grading
-        x1, jac1 = sine_map(0.0, upper1, n1, s1, half=self.num.symmetric)
-        x2, jac2 = sine_map(-math.pi / 2, scene.end, self.num.n2, s2)
-        graded = (s1 > 0 or s2 > 0) and not self.spectral
-        if self.spectral:
-            x1, x2 = chebyshev.nodes(0.0, upper1, n1), chebyshev.nodes(-math.pi / 2, scene.end,
-                                                                       self.num.n2)
-        self.grid = Grid((0.0, -math.pi / 2), (upper1, scene.end), (n1, self.num.n2),
-                         nodes=(x1, x2) if graded or self.spectral else (),
-                         accuracy=self.num.accuracy)
-        self.jacobians = (jac1, jac2) if graded else None
+        self.grid, self.jacobians = membrane_grid(scene, self.num)
         Lam, mu = scene.lame
         params = {
             "Lambda": Lam, "mu": mu, "rho": scene.rho, "g": scene.g, "V": scene.V,
@@ -219,7 +180,9 @@ class MembraneProblem:
     def _pde(self, U, nu_F, jacobian: bool):
         p = {"nu_F": nu_F}
         F = [self.op.residual(k, U, n, p) for n, k in self.blocks]
-        J = [self.op.jacobian(k, U, n, p) for n, k in self.blocks] if jacobian else None
+        dense = self.spectral
+        J = ([self.op.jacobian(k, U, n, p, dense=dense) for n, k in self.blocks] if jacobian
+             else None)  # fmt: skip
         if self.num.symmetric:
             g = self.grid
             D1 = g.derivative((0,))
@@ -231,8 +194,12 @@ class MembraneProblem:
                 J.append(sps.hstack([eye[self.sym_u1, :], zero]))
                 zero = sps.csr_matrix((len(self.sym_d1u2), g.size))
                 J.append(sps.hstack([zero, D1[self.sym_d1u2, :]]))
+                if dense:
+                    J[-2:] = [block.toarray() for block in J[-2:]]
         F = np.concatenate(F)
-        return (F, sps.vstack(J, format="csr")) if jacobian else F
+        if not jacobian:
+            return F
+        return F, (np.vstack(J) if dense else sps.vstack(J, format="csr"))
 
     def pde_nu_column(self, U, nu_F, F=None):
         """∂F/∂ν_F = F(U, ν_F + 1) − F(U, ν_F): exact, F is affine in ν_F (the friction term
@@ -262,7 +229,7 @@ class MembraneProblem:
         Jacobian of the friction integrand (Σ_m diag(∂f/∂jet_m) D_m)."""
         key = f"extra_{self.num.closure}_friction"
         nodes = np.arange(self.grid.size)
-        grad = -nu_F * (self.op.jacobian(key, U, nodes).T @ self.weights)
+        grad = -nu_F * (self.op.jacobian(key, U, nodes, dense=self.spectral).T @ self.weights)
         return grad, -float(self.weights @ self._extra(key, U))
 
     def full_residual(self, X) -> np.ndarray:
@@ -273,11 +240,20 @@ class MembraneProblem:
             rows.append([self.balance(U, nu_F)])
         return np.concatenate([np.ravel(r) for r in rows])
 
-    def full_jacobian(self, X) -> sps.csc_matrix:
-        """The bordered Jacobian at X (see the module docstring)."""
+    def full_jacobian(self, X):
+        """The bordered Jacobian at X (see the module docstring): CSC, or an ndarray for
+        collocation."""
         U, nu_F, lam = self._split(X)
         F_pde, J = self._pde(U, nu_F, True)
         col = self.pde_nu_column(U, nu_F, F_pde)[:, None]
+        if self.spectral:
+            gauge = self.gauge_row.toarray()
+            if not self.use_balance:
+                return np.block([[J, col], [gauge, np.zeros((1, 1))]])
+            bU, bnu = self.balance_gradient(U, nu_F)
+            return np.block([[J, col, self.slack_column[:, None]],
+                             [gauge, np.zeros((1, 2))],
+                             [bU[None, :], np.array([[bnu, 0.0]])]])  # fmt: skip
         if self.use_balance:
             bU, bnu = self.balance_gradient(U, nu_F)
             return sps.bmat(
@@ -360,7 +336,7 @@ class MembraneProblem:
 
     def _newton(self, X) -> Solution:
         """Newton's method, converged when |Δν_F| and max|ΔU|/max|U| are below ``newton_tol``,
-        or below `ROUNDOFF_STEP` with max|F| at its round-off floor; with
+        or below `ROUNDOFF_NU`, `ROUNDOFF_STEP` with max|F| at its round-off floor; with
         ``numerics.reuse_factorisation`` the LU factors of the
         Jacobian are kept while each step lowers max|F| by at least ``CHORD_RATE`` (chord
         steps, one solve with the stored factors), and recomputed otherwise."""
@@ -388,7 +364,7 @@ class MembraneProblem:
             dU = np.max(np.abs(dX[:n])) / max(np.max(np.abs(X[:n])), 1e-300)
             stalled = np.max(np.abs(F)) > 0.5 * history[-1]  # the step no longer lowers |F|
             if (abs(dX[n]) < self.num.newton_tol and dU < self.num.newton_tol) or (
-                    stalled and abs(dX[n]) < ROUNDOFF_STEP and dU < ROUNDOFF_STEP):
+                    stalled and abs(dX[n]) < ROUNDOFF_NU and dU < ROUNDOFF_STEP):
                 history.append(float(np.max(np.abs(F))))
                 nus.append(float(X[n]))
                 U, nu_F, lam = self._split(X)

@@ -34,6 +34,9 @@ set-resources:
   foundation_data_a0: {runtime: 5, mem_mb: 800}  # measured: 1 jobs, longest 45.0 s, max_rss 530 MB
   foundation_grid_study: {runtime: 11, mem_mb: 4500}  # measured: 1 jobs, longest 218.6 s, max_rss 2976 MB
   job_config: {runtime: 5, mem_mb: 500}  # measured: 36 jobs, longest 0.0 s, max_rss 215 MB
+  membrane_curvature_data: {runtime: 5, mem_mb: 500}  # not measured: membrane_data's value
+  membrane_curvature_data_law8: {runtime: 5, mem_mb: 500}  # not measured: membrane_data's value
+  membrane_curvature_data_printed: {runtime: 5, mem_mb: 500}  # not measured: membrane_data's
   membrane_data: {runtime: 5, mem_mb: 500}  # measured: 16 jobs, longest 23.2 s, max_rss 319 MB
   notebook: {runtime: 5, mem_mb: 1000}  # measured: 5 jobs, longest 16.8 s, max_rss 629 MB
   rulegraph: {runtime: 5, mem_mb: 1000}  # not measured: the profile's value kept
