@@ -107,6 +107,14 @@ def main(argv=None) -> int:
         f"{100 * sol.limiting_fraction:.1f} % of omega limiting",
         median_time(lambda: ContactSolver(bonded, num).solve(), r),
         median_time(lambda: ContactSolver(sc9, num).solve(), r))
+    f6, f7 = cfg["membrane"]["figure6"], cfg["membrane"]["figure7"]
+    shared = [(t, k) for t in f6["tau_max"] for k in f6["c_over_40"] if k != 0
+              and t in f7["tau_max"] and k in f7["c_over_40"]]  # fmt: skip
+    n7 = sum(k != 0 for k in f7["c_over_40"]) * len(f7["tau_max"])
+    rows.append({"product": "Figures 6 and 7", "done naively": "Figure 6's c-scan solved again",
+                 "skips or reuses": f"one job: Figure 6's {len(shared)} 2-D scenes are Figure "
+                 f"7's {n7}, each solved once", "naive_s": float("nan"),
+                 "with_s": float("nan"), "saving": (n7 + len(shared)) / n7})  # fmt: skip
     n9 = len(cfg["foundation"]["figure9"]["a0"])  # counted, not timed: the same solves twice
     rows.append({"product": "Figures 9 and 10", "done naively": "the a0 scan solved twice",
                  "skips or reuses": f"one job: {n9} scenes solved once for both figures",

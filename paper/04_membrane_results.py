@@ -17,8 +17,9 @@
 # into `model/generated/membrane_*.py`) are the tangential balances (2) with f³ from the
 # normal balance (3), a friction law, the traction and zero-shear rows of Section 2.3, and the
 # global balance (compatibility (5) with the rotation about the axis) that fixes ν_F. The
-# solver (`model/membrane/solver.py`) is Newton's method on the bordered sparse Jacobian
-# (second-order finite differences, half width with symmetry rows); see its docstring.
+# solver (`model/membrane/solver.py`) is Newton's method on the bordered Jacobian (Chebyshev
+# collocation by default, `model/membrane/grid.py`; finite differences of order 2 or 4
+# selectable; half width with symmetry rows); see its docstring.
 #
 # **Choices (the defaults in `config/config.yaml`).**
 #
@@ -36,16 +37,17 @@
 #   {glue:text}`gauge_spread_kinetic`, round-off. (iii) u/|u| is discontinuous where u = 0
 #   (the gauge), which limits law (8) to first or second order with non-monotone grid
 #   sequences (error estimates up to {{ errors_law8 }} across Figures 4–7); the kinetic
-#   reading is smooth and converges at second order (error estimates up to
+#   reading is smooth, and Chebyshev collocation converges fast on it (error estimates up to
 #   {{ errors_default }}). (iv) At c = 0 the kinetic reading *is* the belt equation, exactly
 #   (tested). The paper's {{ baseline_nu_F_paper_value }} is what the kinetic reading gives
 #   ({{ baseline_nu_F }}); law (8) gives {{ baseline_nu_F_law8 }} with the tightest gauge.
 #   That agreement is a consequence, not the reason.
 # * Gauge: u² = 0 at the corners of ∂ω_T0 (for law (8) the tightest rotation with the paper's
 #   u²|∂ω_T0 ≤ 0; immaterial for the kinetic reading).
-# * Grids: (n1, n2) = {{ config_membrane_grids }} (x¹ needs the finer spacing), one further
-#   halving where the Richardson error exceeds {{ config_target_error }} or the sequence is
-#   not asymptotic; c = 0 scenes by the belt equation.
+# * Scheme and grids: Chebyshev collocation on (n1, n2) = {{ config_membrane_grids }}, one
+#   further refinement where the error estimate (the larger of the last two differences)
+#   exceeds {{ config_target_error }} or the sequence does not contract; c = 0 scenes by the
+#   belt equation. Law (8) keeps second-order differences (its variant's grids).
 #
 # This notebook reads `results/*.csv` (and `results/variants/*/`) when the workflow has made
 # them; otherwise it computes only the small cases below and says what is missing.
@@ -298,18 +300,21 @@ if forensic is not None:
 # is largest on the cylinder.
 
 # %% [markdown]
-# ## Work against precision: second- and fourth-order finite differences
+# ## Work against precision: finite differences and Chebyshev collocation
 #
 # `results/work_precision/membrane.csv` (`benchmarks/work_precision.py`, `snakemake --cores 2
 # work_precision`): per scene (a barrel, a saddle, law (8) on the cylinder) and method, the
 # run time of a single-threaded solve (the median of repeated solves, from the default
-# initial guess) against the error of ν_F, the reference being the Richardson limit of a
-# finer sequence (stated in the table, with its own error estimate). The fourth-order scheme
-# (`accuracy: 4`, the generated stencils of `derivations/stencils.py`) reaches a given error
-# at a fraction of the second-order scheme's cost on the smooth kinetic scenes; at its finest
-# neither sequence converges monotonically (the errata, "Fourth-order finite differences",
-# give the measurements), so the default stays second order, whose Richardson estimates
-# bracket the measured errors.
+# initial guess) against the error of ν_F, the reference being the finest value of a
+# collocation sequence (the Richardson limit of second-order differences for law (8); stated
+# in the table, with its own error estimate). The methods: second- and fourth-order
+# differences on uniform grids (`accuracy: 2, 4`, the generated stencils of
+# `derivations/stencils.py`), fourth order on nodes clustered toward the edges
+# (`p4_graded`: the corners where a traction edge meets a free edge limit the uniform
+# grids' order), and Chebyshev collocation (`spectral`, the default). Collocation reaches
+# errors of 1e-7 at the cost at which second-order differences reach 1e-4 (the errata,
+# "Chebyshev collocation, the default", give the measurements); law (8), singular where
+# u = 0, gains from none of them and keeps second order.
 
 # %%
 wp = RESULTS / "work_precision" / "membrane.csv"

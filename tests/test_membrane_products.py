@@ -123,3 +123,27 @@ def test_bad_product_numerics_raise_before_any_solve(numerics, message, monkeypa
     cfg["membrane"]["figure6"] = {"tau_max": [1.5], "c_over_40": [1]}
     with pytest.raises(ParameterError, match=message):
         compute("figure6", cfg)
+
+
+def test_figure6_reuses_figure7s_solves_in_one_process(monkeypatch):
+    """The workflow computes Figures 7 and 6 in one job: each shared scene is solved once (its
+    row is Figure 7's, to the bit), and a separate run agrees to the Newton tolerance."""
+    from small_config import small_config
+
+    import model.membrane.products as products
+
+    cfg = small_config()
+    cfg["membrane"]["figure7"] = {"tau_max": [1.5], "c_over_40": [-1, 1, 2]}
+    cfg["membrane"]["figure6"] = {"tau_max": [1.5], "c_over_40": [1, 2]}
+    monkeypatch.setattr(products, "_ANSWERED", {})
+    separate = compute("figure6", cfg)
+    monkeypatch.setattr(products, "_ANSWERED", {})
+    calls = []
+    original = products.answer
+    monkeypatch.setattr(products, "answer", lambda *a, **k: calls.append(a[0]) or original(*a, **k))
+    fig7 = compute("figure7", cfg)
+    fig6 = compute("figure6", cfg)
+    assert len(calls) == 3  # Figure 6 solved nothing
+    shared = fig7[fig7["c"] > 0].reset_index(drop=True)
+    assert (fig6["nu_F"] == shared["nu_F"]).all()
+    assert np.allclose(fig6["nu_F"], separate["nu_F"], rtol=0, atol=1e-10)

@@ -153,7 +153,10 @@ def richardson(values, accuracy=2, grids=None) -> tuple[float, float]:
     terms, and with it the estimate falls short of the true error (measured at c = 0 against
     the belt equation: order 2.07, estimate 3.20e-6, error 3.32e-6 on 65x13 -> 257x49). When
     the last two differences change sign (not in the asymptotic range) the error is the
-    largest difference and the order is reported as 0.
+    largest difference and the order is reported as 0. Fourth order outside its asymptotic
+    range (order not within 4 ± ASYMPTOTIC) takes the larger of the last two differences: the
+    stress suite's graded sequence 33x9 -> 65x17 -> 129x33 at c = 0 (order above 4.5) gave
+    1.3e-9 against an error of 5.7e-9 from the belt equation.
 
     Collocation (``spectral``, ``grids`` the sequence): the error is the larger of the last
     two differences. For an algebraic rate k (a corner singularity) and grids in the ratio r
@@ -170,6 +173,8 @@ def richardson(values, accuracy=2, grids=None) -> tuple[float, float]:
         return float(np.max(np.abs(d))), 0.0
     p = _order(values) if len(d) >= 2 and d[-1] != 0 and d[-2] != 0 else float(accuracy)
     p = min(max(p, P_MIN), accuracy + 2.0)
+    if accuracy == 4 and len(d) >= 2 and not in_asymptotic_range(values, accuracy):
+        return float(np.max(np.abs(d[-2:]))), p
     return abs(d[-1]) / (2 ** min(p, accuracy) - 1), p
 
 

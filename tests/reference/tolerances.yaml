@@ -27,16 +27,20 @@ table1_extended:
     relative_change: {rtol: 0.0, atol: 5.0e-13}
 
 # Section 2.3 membrane products. Each nu_F is Newton-converged to
-# |d nu_F| < 1e-11 (membrane.numerics.newton_tol) and recomputed on the same grids, so a rerun
-# differs only by the Newton tolerance and sparse-LU round-off (measured: < 1e-12 between
-# reruns); 1e-9 absolute leaves room for a different BLAS/LU ordering. nu_F_error is a
+# |d nu_F| < 1e-11 (membrane.numerics.newton_tol; at a round-off floor, below 1e-10) and
+# recomputed on the same grids, so a rerun differs only by the Newton tolerance and LU
+# round-off (measured: < 1e-12 between reruns; Chebyshev collocation's dense LU with 1 and
+# with 2 BLAS threads: nu_F 1.0e-14, nu_F_error 2.5e-14, observed_order 2.2e-5 on Figure 7);
+# 1e-9 absolute leaves room for a different BLAS/LU ordering. nu_F_error is a
 # difference of such values (same absolute noise); observed_order is log2 of a ratio of
 # differences ~1e-4, whose noise is ~1e-9/1e-4 = 1e-5, hence atol 1e-4. The belt and capstan
 # columns are closed forms (Brent to 1e-14). Re-measured with the kinetic default, chord
 # Newton and refinement (two runs): nu_F and nu_F_error agree to 2e-15, observed_order to
 # 6e-10 (smallest differences ~1e-7). The columns asymptotic, method, variant, friction and
-# grids compare exactly: the refinement decision (error > 1e-4, order outside [1.5, 2.5]) has
-# margins far above this noise on the default scenes. max_strain (~1e-3) is read off the
+# grids compare exactly: the refinement decision (second order: error > 1e-4, order outside
+# [1.5, 2.5]; collocation: error > 1e-6, or a sequence that does not contract with a last
+# difference above 1e-7) has margins far above this noise on the default scenes (the 2-thread
+# run refined the same scenes). max_strain (~1e-3) is read off the
 # same converged fields, under the same absolute noise.
 figure4:
   default: {rtol: 0.0, atol: 1.0e-9}
