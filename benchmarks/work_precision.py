@@ -44,7 +44,7 @@ from model.core.convergence import observed_order, richardson_error, richardson_
 from model.core.errors import ParameterError
 from model.core.fd import SPECTRAL
 from model.core.products import write_csv
-from model.membrane.products import richardson, scene_from
+from model.membrane.products import error_order, richardson, scene_from
 from model.membrane.scene import Numerics
 from model.membrane.solver import solve
 
@@ -67,11 +67,13 @@ def timed(fn, repeats: int):
     return statistics.median(times), result
 
 
-def extrapolate(values, accuracy, grids=None):
+def extrapolate(values, method: dict, grids=None):
     """(limit, error estimate) of the last three values of a sequence: the Richardson limit of
     a halving finite-difference sequence; the finest value of a collocation sequence (with
     `richardson`'s estimate)."""
-    err, p = richardson(values, accuracy, grids)
+    accuracy = method["accuracy"]
+    order = error_order(Numerics(accuracy=accuracy, grading=method.get("grading", (0.0, 0.0))))
+    err, p = richardson(values, accuracy, grids, order)
     if accuracy == SPECTRAL or p == 0.0:  # collocation, or not monotone: no extrapolation
         return float(values[-1]), err
     return richardson_limit((2.0, 1.0), values[-2:], p), richardson_error((2.0, 1.0),
@@ -112,7 +114,7 @@ def membrane(cfg: dict) -> pd.DataFrame:
         ref_grids = [tuple(g) for g in ref_spec["grids"]]
         ref_values = [solve(scene, membrane_numerics(cfg, spec, ref_spec, g)).nu_F
                       for g in ref_grids]  # fmt: skip
-        reference, ref_error = extrapolate(ref_values, ref_spec["accuracy"], ref_grids)
+        reference, ref_error = extrapolate(ref_values, ref_spec, ref_grids)
         log.info("%s: reference nu_F = %.10f ± %.1e", name, reference, ref_error)
         kind = ("finest value" if ref_spec["accuracy"] == SPECTRAL
                 else "Richardson limit")  # fmt: skip
@@ -133,7 +135,7 @@ def membrane(cfg: dict) -> pd.DataFrame:
                          seconds, sol.nu_F)  # fmt: skip
             combined = "sequence" if m["accuracy"] == SPECTRAL else "richardson"
             for k in range(2, len(values)):
-                value, _ = extrapolate(values[k - 2 : k + 1], m["accuracy"], grids[k - 2 : k + 1])
+                value, _ = extrapolate(values[k - 2 : k + 1], m, grids[k - 2 : k + 1])
                 rows.append({"scene": name, "method": f"{method}+{combined}",
                              "grid": grid_label(grids[k - 2 : k + 1]),
                              "seconds": sum(times[k - 2 : k + 1]), "value": value,

@@ -144,14 +144,30 @@ def _order(values, grids=None) -> float:
     return observed_order(h, values[-3:])
 
 
-def richardson(values, accuracy=2, grids=None) -> tuple[float, float]:
+UNIFORM_P4_ERROR_ORDER = 2  # see `richardson`
+
+
+def error_order(numerics: Numerics) -> int | None:
+    """The order `richardson`'s error uses at most: the scheme's, but 2 for fourth-order
+    differences on uniform nodes (None for collocation)."""
+    if numerics.accuracy == SPECTRAL:
+        return None
+    uniform = tuple(numerics.grading) == (0.0, 0.0)
+    return UNIFORM_P4_ERROR_ORDER if numerics.accuracy == 4 and uniform else numerics.accuracy
+
+
+def richardson(values, accuracy=2, grids=None, order=None) -> tuple[float, float]:
     """(error of the last value, observed order) from values on a refinement sequence.
 
     Finite differences (grids of halving spacing): the order clamped to [P_MIN, accuracy + 2]
     (``accuracy`` with fewer than three values or a zero difference). The error uses an order
     of at most ``accuracy``: an observed order above the scheme's is a pre-asymptotic mix of
     terms, and with it the estimate falls short of the true error (measured at c = 0 against
-    the belt equation: order 2.07, estimate 3.20e-6, error 3.32e-6 on 65x13 -> 257x49). When
+    the belt equation: order 2.07, estimate 3.20e-6, error 3.32e-6 on 65x13 -> 257x49); with
+    ``order`` (`error_order`) at most that. On uniform nodes fourth order is limited by the
+    corners where a traction edge meets a free edge: at c = 0 its orders against the belt
+    equation fall 4.3, 3.2, 2.7 on 13x7 … 97x49, and the stress suite's 13x7 -> 25x13 -> 49x25
+    estimate with order 4 fell 1.9x short, so its error uses order 2. When
     the last two differences change sign (not in the asymptotic range) the error is the
     largest difference and the order is reported as 0. Fourth order outside its asymptotic
     range (order not within 4 ± ASYMPTOTIC) takes the larger of the last two differences: the
@@ -175,7 +191,7 @@ def richardson(values, accuracy=2, grids=None) -> tuple[float, float]:
     p = min(max(p, P_MIN), accuracy + 2.0)
     if accuracy == 4 and len(d) >= 2 and not in_asymptotic_range(values, accuracy):
         return float(np.max(np.abs(d[-2:]))), p
-    return abs(d[-1]) / (2 ** min(p, accuracy) - 1), p
+    return abs(d[-1]) / (2 ** min(p, accuracy if order is None else order) - 1), p
 
 
 def in_asymptotic_range(values, accuracy=2) -> bool:
@@ -216,12 +232,12 @@ def nu_F_on_grids(scene: Scene, plan: Plan, seeds=()) -> GridResult:
         values.append(sols[-1].nu_F)
         i += 1
         if i == len(grids) and len(grids) < len(plan.grids) + plan.max_refinements:
-            err, _ = richardson(values, accuracy, grids)
+            err, _ = richardson(values, accuracy, grids, error_order(plan.numerics))
             unsettled = not in_asymptotic_range(values, accuracy) and abs(
                 values[-1] - values[-2]) > plan.target_error / 10
             if err > plan.target_error or unsettled:
                 grids.append(next_grid(grids, accuracy))
-    err, p = richardson(values, accuracy, grids)
+    err, p = richardson(values, accuracy, grids, error_order(plan.numerics))
     err = max(err, plan.numerics.newton_tol)  # no finer than each grid's Newton tolerance
     asym = in_asymptotic_range(values, accuracy)
     text = where(scene)
