@@ -194,14 +194,15 @@ def richardson(values, accuracy=2, grids=None, order=None) -> tuple[float, float
     return abs(d[-1]) / (2 ** min(p, accuracy if order is None else order) - 1), p
 
 
-def in_asymptotic_range(values, accuracy=2) -> bool:
+def in_asymptotic_range(values, accuracy=2, noise: float = 0.0) -> bool:
     """Finite differences: the last two differences have one sign and their ratio gives an
-    order within ``accuracy`` ± ASYMPTOTIC (or both vanish). Collocation: the last difference
-    is at most half the one before (the sequence contracts)."""
+    order within ``accuracy`` ± ASYMPTOTIC (or both are at most ``noise``, the Newton
+    tolerance: converged to it). Collocation: the last difference is at most half the one
+    before (the sequence contracts)."""
     d = np.diff(np.asarray(values[-3:], dtype=float))
     if len(d) < 2:
         return False
-    if d[-1] == 0 == d[-2]:
+    if np.all(np.abs(d) <= noise):  # e.g. nu = 0 at c = 0: the 2-D problem is 1-D, exactly
         return True
     if accuracy == SPECTRAL:
         return abs(d[-1]) <= 0.5 * abs(d[-2])
@@ -233,13 +234,13 @@ def nu_F_on_grids(scene: Scene, plan: Plan, seeds=()) -> GridResult:
         i += 1
         if i == len(grids) and len(grids) < len(plan.grids) + plan.max_refinements:
             err, _ = richardson(values, accuracy, grids, error_order(plan.numerics))
-            unsettled = not in_asymptotic_range(values, accuracy) and abs(
-                values[-1] - values[-2]) > plan.target_error / 10
+            settled = in_asymptotic_range(values, accuracy, plan.numerics.newton_tol)
+            unsettled = not settled and abs(values[-1] - values[-2]) > plan.target_error / 10
             if err > plan.target_error or unsettled:
                 grids.append(next_grid(grids, accuracy))
     err, p = richardson(values, accuracy, grids, error_order(plan.numerics))
     err = max(err, plan.numerics.newton_tol)  # no finer than each grid's Newton tolerance
-    asym = in_asymptotic_range(values, accuracy)
+    asym = in_asymptotic_range(values, accuracy, plan.numerics.newton_tol)
     text = where(scene)
     if err > plan.max_relative_error * abs(values[-1]):
         raise ResolutionError(
