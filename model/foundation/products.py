@@ -178,10 +178,11 @@ def grid_study(cfg: dict) -> pd.DataFrame:
     """One scene of each figure on the grid sequences ``foundation.grid_study[figure]``
     (name -> [grid, ...] (`study_grid`), each refining through the figure grid), with that
     figure's numerics; per sequence the relative change of each measure to the next finer
-    grid, ``h`` the refined parameter (the x-spacing for "x", the r-spacing for "r", the
-    clustered θ-grid's width for "width", else the mean θ-spacing on ω), and the wall time of
-    each solve (``solve_s``; from cold caches unless the scene and grid were solved before in
-    this process)."""
+    grid, ``h`` the refined parameter (the x-spacing for "x", the smallest x-spacing, next to
+    x = ±ℓ, for "x_edge", the r-spacing for "r", the clustered θ-grid's width for "width",
+    else the mean θ-spacing on ω), the x-grading ``stretch_x``, and the wall time of each
+    solve (``solve_s``; from cold caches unless the scene and grid were solved before in this
+    process)."""
     rows = []
     for figure, sequences in cfg["foundation"]["grid_study"].items():
         scan = scenes(cfg, figure)  # Fig. 8: stiffest Ē; Fig. 9: thinnest; Fig. 10: middle a₀
@@ -193,11 +194,13 @@ def grid_study(cfg: dict) -> pd.DataFrame:
                 sol = solve_scene(scene, num)
                 width = math.nan if num.theta_width is None else num.theta_width
                 h = {"x": 2 * scene.ell / num.n_x_contact,
+                     "x_edge": float(np.diff(np.unique(sol.x)).min()),
                      "r": (scene.a - scene.a0) / (sol.shape[2] - 1),
                      "width": width}.get(name, math.pi / 2 / num.n_theta_contact)  # fmt: skip
                 rows.append({"figure": figure, "value": value, "sequence": name,
                              "n_x_contact": num.n_x_contact,
                              "n_theta_contact": num.n_theta_contact, "theta_width": width,
+                             "stretch_x": num.foundation_stretch[0],
                              "h": h, "solve_s": time.perf_counter() - start,
                              **measures(sol)})  # fmt: skip
     table = pd.DataFrame(rows)
