@@ -148,8 +148,9 @@ foundation:
                           # spectral d/dtheta (model/core/theta_grid.py); null: uniform theta,
                           # finite differences, N_theta = 4 n_theta_contact
     n_r: 61               # r-nodes (null: an r-spacing close to the mean x-spacing)
-    foundation_stretch: [256.0, 16384.0]  # geometric grading, largest/smallest spacing, in x
-                          # toward +-ell and in r toward a; paper/errata.md, Section 3.3
+    foundation_stretch: [256.0, 131072.0]  # geometric grading, largest/smallest spacing, in x
+                          # toward +-ell and in r toward a; paper/errata.md, Section 3.3 (the
+                          # grid before 2026-12-22: [256.0, 16384.0], r 8x coarser at r = a)
     x_symmetric: true     # solve for x -> -x symmetric loads only (tested against the full solve)
     limiting_variant: derived   # derived | printed: limiting-equilibrium rows (paper/errata.md)
     newton_rtol: 1.0e-10  # Newton step |dy|/|y| (the paper's |1 - |u_m+1|/|u_m|| < 1e-10)
@@ -162,7 +163,7 @@ foundation:
     band_fraction: 0.1    # converging measure: omega less a band of 1/10 of each side's extent
     balance_rtol: 0.01    # refuse a grid on which the shell's edge forces differ from the
                           # traction passed to the foundation plus the limiting zone's share by
-                          # more than this fraction of them (figure grid: 0.1-0.24 %, errata)
+                          # more than this fraction of them (figure grid: 0.13-0.40 %, errata)
   grid_study:             # one scene per figure; sequences through the figure grid; a grid is
     figure8:              # [n_x_contact, n_theta_contact] or numerics overrides;
       theta:              # paper/errata.md, Section 3.3
@@ -171,6 +172,10 @@ foundation:
         - {n_theta_contact: 120, theta_width: 2.5e-6}
       x: [[16, 60], [30, 60], [60, 60]]
       r: [{n_r: 41}, {n_r: 61}, {n_r: 81}]
+      x_edge: &x_edge     # x-edge layers added at a fixed grading ratio (2.1-2.2 per node):
+        - {n_x_contact: 16, foundation_stretch: [256.0, 131072.0]}   # smallest x-spacing
+        - {n_x_contact: 24, foundation_stretch: [4096.0, 131072.0]}  # 5.3e-4, 3.2e-5, 2.0e-6,
+        - {n_x_contact: 32, foundation_stretch: [65536.0, 131072.0]} # largest 0.13 throughout
     figure9:
       theta:
         - {n_theta_contact: 30, theta_width: 4.0e-5}
@@ -178,6 +183,7 @@ foundation:
         - {n_theta_contact: 120, theta_width: 2.5e-6}
       x: [[16, 60], [30, 60], [60, 60]]
       r: [{n_r: 41}, {n_r: 61}, {n_r: 81}]
+      x_edge: *x_edge
       width: [{theta_width: 1.6e-4}, {theta_width: 4.0e-5}, {theta_width: 1.0e-5},
               {theta_width: 2.5e-6}]   # the clustering alone, at N_theta = 161
     figure10:
@@ -187,6 +193,7 @@ foundation:
         - {n_theta_contact: 120, theta_width: 2.5e-6}
       x: [[16, 60], [30, 60], [60, 60]]
       r: [{n_r: 41}, {n_r: 61}, {n_r: 81}]
+      x_edge: *x_edge
   fields_dir: null        # directory for per-scene fields (.npz), "{figure}" replaced by the
                           # figure name; null: none (set by the rules)
 

@@ -238,14 +238,18 @@ for label, sc in (("paper scene, nu_F = 1", scene), ("nu_F = 1e4, tau_max = tau0
 #
 # `benchmarks/foundation_grid_study.py` writes `results/foundation_grid_study.csv`: one scene
 # of each figure on sequences through the figure grid, refined in θ (the clustering width
-# shrinking with it), in x and in r, and for Figure 9 in the width alone. It gives the
+# shrinking with it), in x and in r, in the x-edge layer alone (x_edge: layers added toward
+# x = ±ℓ at a fixed grading ratio), and for Figure 9 in the width alone. It gives the
 # relative change to the next finer grid, the observed order of every three consecutive
 # grids, the Richardson limit and each grid's error against it, and the time per solve. From
 # the figure grid to the next finer one (largest over the three figures):
 #
 # - **‖u‖** changes by at most {{ grid_displacement_l2_theta }} (θ), {{ grid_displacement_l2_x }}
-#   (x), {{ grid_displacement_l2_r }} (r); the width alone, at fixed N_θ, by
-#   {{ grid_displacement_l2_width }} (it also coarsens the middle of ω).
+#   (x), {{ grid_displacement_l2_r }} (r), {{ grid_displacement_l2_x_edge }} (x_edge); the
+#   width alone, at fixed N_θ, by {{ grid_displacement_l2_width }} (it also coarsens the
+#   middle of ω). The θ and r errors and the x-edge error have opposite signs: the errata
+#   (Section 3.3 numerics, finding (7)) compare the figure grid with a grid finer in all
+#   directions at once.
 # - **Shear.** The resultant shear force changes by at most {{ grid_shear_resultant }}. The
 #   $L^2$ norm of the shear grows by up to {{ grid_shear_l2_theta }} per θ-refinement (the
 #   $d^{-1/2}$ edge singularity is not square-integrable), and the paper's grid sums grow with

@@ -25,7 +25,7 @@ def small_config() -> dict:
                         "V": [0.0, 0.01, 0.1]}  # fmt: skip
     m["extension"]["c_over_40"] = [-5, -6, -8]
     f = cfg["foundation"]
-    # the force balance such a coarse grid closes: 7-9 % (0.1-0.24 % on the figure grid)
+    # the force balance such a coarse grid closes: 7-9 % (0.13-0.40 % on the figure grid)
     f["numerics"].update(n_x_contact=4, n_theta_contact=12, n_r=9,
                          foundation_stretch=[2.0, 4.0], theta_width=0.05,
                          balance_rtol=0.2)  # fmt: skip
