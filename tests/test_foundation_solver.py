@@ -242,3 +242,26 @@ def test_synthesised_modes_solve_the_3d_system(theta_system, symmetric):
         ref = np.moveaxis(ref[c, i, :, k], 1, 0)  # (θ, row, load)
         rel = np.abs(U - ref).max() / np.abs(ref).max()
         assert rel < 1e-9, f"synthesised responses and the 3-D solve differ by {rel:.3g}"
+
+
+def test_grid_study_x_edge_sequence_reads_the_smallest_x_spacing():
+    """The grid study's x_edge sequence (edge layers added at a fixed grading ratio): h is the
+    smallest x-spacing of each grid on ω̄ (next to x = ±ℓ), strictly decreasing, and every row
+    records its x-grading."""
+    from small_config import small_config
+
+    from model.foundation.products import grid_study
+
+    cfg = small_config()
+    grids = [{"n_x_contact": n, "foundation_stretch": [g, 4.0]}
+             for n, g in ((4, 2.0), (6, 4.0), (8, 8.0))]  # fmt: skip
+    cfg["foundation"]["grid_study"] = {"figure9": {"x_edge": grids}}
+    table = grid_study(cfg)
+    assert np.all(np.diff(table["h"].to_numpy()) < 0)
+    assert table["stretch_x"].tolist() == [2.0, 4.0, 8.0]
+    scene = base_scene(cfg)
+    for h, entry in zip(table["h"], grids, strict=True):
+        shape = grid_shape(scene, entry["n_x_contact"], 12, clustered=True, n_r=9)
+        x = np.asarray(foundation_grid(scene, shape, stretch=entry["foundation_stretch"]).nodes[0])
+        inside = x[np.abs(x) <= scene.ell + 1e-12]
+        assert h == pytest.approx(np.diff(inside).min(), rel=1e-12)
