@@ -9,7 +9,8 @@
 # from a file results/config/<job>.json holding exactly the config entries it reads (rule
 # job_config: its params), and lists the project modules it imports as input (rules/code.py),
 # because Snakemake does not track imports: so a job reruns when, and only when, its code,
-# inputs or parameters change, and no configuration value is ever pasted into a shell command.
+# inputs or parameters change, and no configuration value is ever pasted into a shell command
+# (job_config writes each file from its params by a script).
 
 import json
 import shlex
@@ -78,9 +79,11 @@ rule job_config:
     benchmark:
         "logs/benchmarks/job_config/config/{job}.tsv"
     threads: 1
-    run:
-        with open(output[0], "w") as f:
-            print(params.cfg, file=f)
+    conda:
+        "envs/paper.yaml"
+    script:  # not run: (Snakemake re-reads the whole Snakefile for each run: job, ~4 s; a
+        # script job ~1 s, measured), and not shell: (no configuration value in a shell command)
+        "rules/scripts/write_params.py"
 
 
 rule figure:

@@ -7,7 +7,7 @@ Membrane (ν_F): per scene and method (finite differences of accuracy 2 or 4 on 
 graded nodes, or Chebyshev collocation, `model.core.fd`), every grid of the method's sequence
 is solved from the default initial guess ``repeats`` times; the time is the median, the error
 |ν_F − ν*|. The ``<method>+richardson`` rows (finite differences) combine three consecutive
-grids: the Richardson value of `model.membrane.products.richardson` (observed order, clamped),
+grids: the Richardson value of `model.membrane.estimates.richardson` (observed order, clamped),
 at the cost of the three solves; the ``<method>+sequence`` rows (collocation) are the finest
 of three consecutive grids at the cost of the three, what the products pay for a value with
 its estimate. ν* is the Richardson limit (finite differences) or the finest value
@@ -44,7 +44,8 @@ from model.core.convergence import observed_order, richardson_error, richardson_
 from model.core.errors import ParameterError
 from model.core.fd import SPECTRAL
 from model.core.products import write_csv
-from model.membrane.products import error_order, richardson, scene_from
+from model.membrane.estimates import error_order, richardson
+from model.membrane.products import scene_from
 from model.membrane.scene import Numerics
 from model.membrane.solver import solve
 

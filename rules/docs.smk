@@ -49,9 +49,10 @@ rule workflow_config:
     threads: 1
     resources:
         mem_mb=200,
-    run:
-        with open(output[0], "w") as f:
-            f.write(f"{params.cfg}\n")
+    conda:
+        "../envs/paper.yaml"
+    script:
+        "scripts/write_params.py"
 
 
 rule rulegraph:

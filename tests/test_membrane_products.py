@@ -11,15 +11,8 @@ import yaml
 from model.core.errors import ConvergenceError, ParameterError
 from model.core.products import compute
 from model.membrane.belt import belt_nu_F
-from model.membrane.products import (
-    Plan,
-    answer,
-    in_asymptotic_range,
-    nu_F_on_grids,
-    plan_from,
-    richardson,
-    variant_config,
-)
+from model.membrane.estimates import in_asymptotic_range, richardson
+from model.membrane.products import Plan, answer, nu_F_on_grids, plan_from, variant_config
 from model.membrane.scene import Numerics, Scene
 
 warnings.filterwarnings("ignore", category=RuntimeWarning)

@@ -112,6 +112,7 @@ class MembraneProblem:
         upper1 = scene.l / 2 if self.num.symmetric else scene.l
         self.spectral = self.num.accuracy == SPECTRAL
         self.grid, self.jacobians = membrane_grid(scene, self.num)
+        self._jet_key, self._jet_values = None, None
         Lam, mu = scene.lame
         params = {
             "Lambda": Lam, "mu": mu, "rho": scene.rho, "g": scene.g, "V": scene.V,
@@ -179,9 +180,10 @@ class MembraneProblem:
     # -- residual and Jacobian ----------------------------------------------------------
     def _pde(self, U, nu_F, jacobian: bool):
         p = {"nu_F": nu_F}
-        F = [self.op.residual(k, U, n, p) for n, k in self.blocks]
+        jets = self._jets(U)
+        F = [self.op.residual(k, U, n, p, jets) for n, k in self.blocks]
         dense = self.spectral
-        J = ([self.op.jacobian(k, U, n, p, dense=dense) for n, k in self.blocks] if jacobian
+        J = ([self.op.jacobian(k, U, n, p, jets, dense=dense) for n, k in self.blocks] if jacobian
              else None)  # fmt: skip
         if self.num.symmetric:
             g = self.grid
@@ -222,14 +224,23 @@ class MembraneProblem:
                      + self.weights @ (body - nu_F * friction))
 
     def _extra(self, key, U):
-        return self.op.residual(key, U, np.arange(self.grid.size))
+        return self.op.residual(key, U, np.arange(self.grid.size), jets=self._jets(U))
+
+    def _jets(self, U) -> dict:
+        """The jets D_m u_k of U, computed once per field: every block, extra and Jacobian of
+        one Newton iterate reads them (measured: a tenth of a collocation solve)."""
+        key = U.tobytes()
+        if key != self._jet_key:
+            self._jet_key, self._jet_values = key, self.op.jets(U)
+        return self._jet_values
 
     def balance_gradient(self, U, nu_F) -> tuple[np.ndarray, float]:
         """(∂B/∂U, ∂B/∂ν_F) = (−ν_F wᵀ ∂(friction)/∂U, −wᵀ friction), with the generated
         Jacobian of the friction integrand (Σ_m diag(∂f/∂jet_m) D_m)."""
         key = f"extra_{self.num.closure}_friction"
         nodes = np.arange(self.grid.size)
-        grad = -nu_F * (self.op.jacobian(key, U, nodes, dense=self.spectral).T @ self.weights)
+        grad = -nu_F * (self.op.jacobian(key, U, nodes, jets=self._jets(U), dense=self.spectral).T
+                        @ self.weights)
         return grad, -float(self.weights @ self._extra(key, U))
 
     def full_residual(self, X) -> np.ndarray:
