@@ -301,8 +301,8 @@ chart:
   safety_factor: 2.0      # stated error of nu_F: this x the largest holdout difference + the
                           # largest solve error of the nodes (holdouts sample, not bound, it)
   numerics:               # overrides of membrane.numerics for the chart's solves: the grid
-    max_refinements: 0    # sequence only (Richardson error <= 5.9e-4 measured on the coarse
-                          # chart, against 1.2e-3 - 1.8e-3 interpolated; 1/3 of the cost)
+    max_refinements: 0    # sequence only (solve error <= 4.1e-7 measured on the coarse
+                          # chart by collocation, against 1.2e-3 - 1.8e-3 interpolated)
   coarse:                 # 48 nodes per arc, 32 of them 2-D solves (both arcs: 38 s on 2 cores)
     ratio: [1.2, 1.5, 2.0, 3.0]     # R > 1 + beta sin(theta), else the weight alone carries
                                     # the tension (InadmissibleScene, and so the queries near)
