@@ -303,7 +303,7 @@ chart:
   numerics:               # overrides of membrane.numerics for the chart's solves: the grid
     max_refinements: 0    # sequence only (solve error <= 4.1e-7 measured on the coarse
                           # chart by collocation, against 1.2e-3 - 1.8e-3 interpolated)
-  coarse:                 # 48 nodes per arc, 32 of them 2-D solves (both arcs: 38 s on 2 cores)
+  coarse:                 # 48 nodes per arc, 32 of them 2-D solves (both arcs: 31 s on 2 cores)
     ratio: [1.2, 1.5, 2.0, 3.0]     # R > 1 + beta sin(theta), else the weight alone carries
                                     # the tension (InadmissibleScene, and so the queries near)
     beta: [0.0, 0.05, 0.1, 0.15]    # 0.098 is the paper's scene (rho = 0.01, g = 9.81)

@@ -312,9 +312,9 @@ if forensic is not None:
 # `derivations/stencils.py`), fourth order on nodes clustered toward the edges
 # (`p4_graded`: the corners where a traction edge meets a free edge limit the uniform
 # grids' order), and Chebyshev collocation (`spectral`, the default). Collocation reaches
-# errors of 1e-7 at the cost at which second-order differences reach 1e-4 (the errata,
-# "Chebyshev collocation, the default", give the measurements); law (8), singular where
-# u = 0, gains from none of them and keeps second order.
+# errors about a thousand times smaller than second-order differences at the same cost (the
+# table below; the errata, "Chebyshev collocation, the default", give the measurements);
+# law (8), singular where u = 0, gains from none of them and keeps second order.
 
 # %%
 wp = RESULTS / "work_precision" / "membrane.csv"
