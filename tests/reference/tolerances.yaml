@@ -81,22 +81,30 @@ values:
 # default-threads run (1.7e-9 relative of 8.7e-4); hence atol 1e-10. Counts and the limiting
 # fraction are exact unless a node sits within 1e-10 max|u| of the friction limit.
 # force_imbalance (1e-3 ... 2.4e-3) is a difference of resultants of order |edges|, so its
-# round-off is absolute, ~1e-12 of |edges|; hence atol 1e-9.
+# round-off is absolute, ~1e-12 of |edges|; hence atol 1e-9. The band norms of the shear and
+# the stress (~1e-5, derivatives of u over ω less its edge band) carry more: with r graded
+# 131072 : 1 (the figure grid since 2026-12-22) the default-threads run differs from the
+# 1-thread references by 1.6e-9 relative in Figure 8's shear_l2_band (4.2e-14 absolute),
+# 4.1e-10 in Figure 9's, 1.1e-10 in Figure 10's stress_l2_band (every other column within
+# 1e-9); hence rtol 1e-8 for those columns.
 figure8:
   default: {rtol: 1.0e-9, atol: 0.0}
   columns:
+    shear_l2_band: {rtol: 1.0e-8, atol: 0.0}
     residual: {rtol: 0.0, atol: 1.0e-6}
     multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
     force_imbalance: {rtol: 0.0, atol: 1.0e-9}
 figure9:
   default: {rtol: 1.0e-9, atol: 0.0}
   columns:
+    shear_l2_band: {rtol: 1.0e-8, atol: 0.0}
     residual: {rtol: 0.0, atol: 1.0e-6}
     multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
     force_imbalance: {rtol: 0.0, atol: 1.0e-9}
 figure10:
   default: {rtol: 1.0e-9, atol: 0.0}
   columns:
+    stress_l2_band: {rtol: 1.0e-8, atol: 0.0}
     residual: {rtol: 0.0, atol: 1.0e-6}
     multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
     force_imbalance: {rtol: 0.0, atol: 1.0e-9}
@@ -117,7 +125,10 @@ forensics/membrane_summary:
   default: {rtol: 0.0, atol: 1.0e-9}
 # Foundation: the figures' solves (rtol 1e-9, multiplier_violation atol 1e-10, see figure8).
 # max_difference_from_omega is |value/omega - 1|: round-off (2e-16) where the reading equals
-# the omega sums, hence atol 1e-12 beside rtol 1e-9; change likewise.
+# the omega sums, hence atol 1e-12 beside rtol 1e-9; change likewise. Where it is a small
+# difference of two sums (~6e-3) its round-off is absolute: with r graded 131072 : 1 the
+# default-threads run differs from the 1-thread reference by 7.7e-12 (1.4e-9 relative);
+# hence atol 1e-10 for it.
 forensics/foundation:
   default: {rtol: 1.0e-9, atol: 0.0}
   columns:
@@ -126,6 +137,7 @@ forensics/foundation_summary:
   default: {rtol: 1.0e-9, atol: 1.0e-12}
   columns:
     max_multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
+    max_difference_from_omega: {rtol: 1.0e-9, atol: 1.0e-10}
 # The stress tables (model/core/stress.py): value columns are text, a number or `none`; a
 # number in a text column compares with the column's tolerance, `none` only with `none`.
 # outcome, method, asymptotic, grids, grid, checks compare exactly: on every scene the
