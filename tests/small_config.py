@@ -35,6 +35,10 @@ def small_config() -> dict:
         "theta": [{"n_theta_contact": n} for n in (12, 18, 24)],  # multiples of 3
         "x": [[4, 12], [6, 12], [8, 12]],
         "r": [{"n_r": n} for n in (9, 11, 13)],
+        # through the small grid (a --configfile merges into the full config's sequences, so
+        # every one of them must be named here)
+        "x_edge": [{"n_x_contact": n, "foundation_stretch": [s, 4.0]}
+                   for n, s in ((4, 2.0), (6, 4.0), (8, 8.0))],
     }
     f["grid_study"] = {name: copy.deepcopy(sequences) for name in f["grid_study"]}
     f["grid_study"]["figure9"]["width"] = [{"theta_width": w} for w in (0.1, 0.05, 0.025)]
