@@ -65,9 +65,9 @@ for _prefix, _rule in CURVATURE_JOBS.items():
             code=MEMBRANE_CODE,
             cfg=f"results/config/{_prefix}figure6_figure7.json",
         output:
-            fig7=report(f"results/{_prefix}figure7.csv", caption="report/membrane.rst",
+            fig7=report(f"results/{_prefix}figure7.csv", caption="report/membrane_curvature.rst",
                         category=SECTION_2_3, subcategory="variants" if _prefix else "data"),
-            fig6=report(f"results/{_prefix}figure6.csv", caption="report/membrane.rst",
+            fig6=report(f"results/{_prefix}figure6.csv", caption="report/membrane_curvature.rst",
                         category=SECTION_2_3, subcategory="variants" if _prefix else "data"),
         log:
             f"logs/{_prefix}figure6_figure7.log",
