@@ -39,3 +39,40 @@ def product_table():
         return tables[name]
 
     return table
+
+
+# -- two workers: scripts/test runs ``pytest -n 2 --dist loadgroup`` -------------------------
+# A group runs in one worker: a module's tests (its module fixtures are built once), a product's
+# regression with the tests reading the same computation (products sharing one computation are
+# one group), the stress tables with tests/test_stress.py. The heaviest groups go first, so the
+# two workers end together; single-process durations measured on this 2-core machine, s.
+SHARED = {"figure6": "figure7", "figure10": "figure9",
+          "forensics/membrane_summary": "forensics/membrane",
+          "forensics/foundation_summary": "forensics/foundation",
+          "chart/interpolation_error": "chart/nodes"}  # fmt: skip
+HEAVIEST = ("tests/test_site.py",  # 235: the small workflow, the site, the report
+            "stress/foundation", "forensics/membrane",  # 190, 182
+            "forensics/foundation", "stress/membrane",  # 88, 55
+            "tests/test_cluster.py", "figure9")  # 45, 41 (Figures 9 and 10)
+
+
+def group(item) -> str:
+    """The xdist group of a test: its own mark, else its product's computation (regression),
+    else its module."""
+    mark = item.get_closest_marker("xdist_group")
+    if mark is not None:
+        return mark.args[0]
+    name = getattr(item, "callspec", None) and item.callspec.params.get("name")
+    if item.module.__name__ == "test_regression" and name:
+        return SHARED.get(name, name)
+    return item.nodeid.split("::")[0]
+
+
+def pytest_collection_modifyitems(config, items):
+    groups = {id(item): group(item) for item in items}
+    for item in items:
+        if item.get_closest_marker("xdist_group") is None:
+            item.add_marker(pytest.mark.xdist_group(groups[id(item)]))
+    first = {g: i for i, g in enumerate(dict.fromkeys(groups.values()))}
+    rank = {g: (HEAVIEST.index(g) if g in HEAVIEST else len(HEAVIEST), first[g]) for g in first}
+    items.sort(key=lambda item: rank[groups[id(item)]])

@@ -20,6 +20,7 @@ from tests.conftest import load_config
 ARCS = (math.pi / 4, 127 * math.pi / 360, 3 * math.pi / 4, math.pi)
 
 
+@pytest.mark.slow  # 3.5 s of SymPy
 def test_symbolic_capstan_limit_over_any_arc():
     capstan = sp.log(dbelt.tau_max / dbelt.tau0) / dbelt.arc
     assert sp.simplify(dbelt.capstan_limit() - capstan) == 0

@@ -64,6 +64,7 @@ def rules_of_the_workflow() -> set[str]:
             if re.fullmatch(r"\s*[a-z][a-z0-9_]*\s*", line)} - {"all"}  # fmt: skip
 
 
+@pytest.mark.slow  # a Snakemake dry run per rule list: 4 s
 def test_every_rule_has_a_slurm_runtime_and_memory():
     with open(ROOT / "profiles" / "slurm" / "config.yaml") as f:
         profile = yaml.safe_load(f)

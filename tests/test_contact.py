@@ -71,11 +71,13 @@ def assert_equals_monolithic_solve(solver, sol):
     assert rel < 1e-11, f"reduced and monolithic solutions differ by {rel:.3g}"
 
 
-def test_reduced_solve_equals_monolithic_solve(limiting_full):
+# the 3-D factorisation of the clustered grid takes 5 s: in the full suite only
+@pytest.mark.parametrize("kind", [pytest.param("clustered", marks=pytest.mark.slow), "uniform"])
+def test_reduced_solve_equals_monolithic_solve(kind):
     """The reduced problem on ω (mode responses synthesised on the θ-grid, Schur complement)
     gives the solution of Newton on the assembled 3-D system with the same limiting map, to
     round-off: on the uniform grid and on the clustered spectral one (graded in x and r)."""
-    kind, solver, sol = limiting_full
+    solver, sol = solve(grid=kind)
     assert sol.limiting.any() and not sol.limiting.all()
     if kind == "clustered":
         assert solver.grid.jt.size == 7

@@ -144,7 +144,8 @@ def contact_loads(ms: ModeSolver, scene: Scene, symmetric: bool, theta, stretch=
 TRUNCATED = (9, 512, 16)  # h_θ a/h_r ≈ 0.25: the high modes decay within 10-13 of 16 r-layers
 
 
-@pytest.mark.parametrize("nu_bar", [0.0, 0.3])
+# 2-3 s each: ν̄ = 0 in the full suite only
+@pytest.mark.parametrize("nu_bar", [pytest.param(0.0, marks=pytest.mark.slow), 0.3])
 @pytest.mark.parametrize("symmetric", [True, False])
 def test_truncated_modes_equal_the_untruncated_solve(nu_bar, symmetric):
     """The mode solves of `TruncatedModeSolver` (real blocks, real and imaginary columns, the

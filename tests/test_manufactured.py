@@ -370,6 +370,7 @@ def check_spectral(case, errors):
     assert errors, f"{case.id}: nothing was measured"
 
 
+@pytest.mark.slow  # builds every target's equations: 3.6 s
 def test_every_generated_target_has_a_case():
     """No generated operator escapes the manufactured-solution check."""
     operators = {name for name, (_, build) in TARGETS.items() if isinstance(build(), EquationSet)}

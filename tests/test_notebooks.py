@@ -1,22 +1,14 @@
-"""Every notebook in paper/ runs top to bottom."""
+"""The notebooks in paper/. Each is executed top to bottom by the workflow (rule notebook),
+and `tests/test_site.py` builds the site through that rule on the small configuration, so a
+notebook that fails fails the site's tests; a second execution here on the full configuration
+(140 s, most of it notebook 05's scenes) would repeat that on the figure grids, which
+`bash scripts/reproduce` runs."""
 
-import sys
 from pathlib import Path
 
-import pytest
-
 ROOT = Path(__file__).parents[1]
-sys.path.insert(0, str(ROOT / "scripts"))
-from run_notebook import execute  # noqa: E402
-
 NOTEBOOKS = sorted((ROOT / "paper").glob("[0-9][0-9]_*.py"))
 
 
 def test_there_are_notebooks():
     assert NOTEBOOKS
-
-
-@pytest.mark.slow  # 4-130 s each (the Section 3.3 notebook solves its scenes)
-@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
-def test_notebook_runs(path):
-    execute(path)

@@ -27,10 +27,12 @@ VALUES = {"membrane": ["method", "nu_F", "nu_F_error", "asymptotic", "max_strain
           "foundation": ["grid", *foundation_stress.VALUES]}  # fmt: skip
 NUMERIC = {"membrane": ["nu_F", "nu_F_error", "max_strain"],
            "foundation": list(foundation_stress.VALUES)}  # fmt: skip
+# each table in the worker computing it for the regression test (tests/conftest.py)
+SECTIONS = [pytest.param(s, marks=pytest.mark.xdist_group(f"stress/{s}")) for s in sorted(SCENES)]
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("section", sorted(SCENES))
+@pytest.mark.parametrize("section", SECTIONS)
 def test_every_scene_ends_in_a_result_or_a_named_error(section, product_table):
     table = product_table(f"stress/{section}")
     third = table[~table["outcome"].isin(OUTCOMES)]
@@ -42,7 +44,7 @@ def test_every_scene_ends_in_a_result_or_a_named_error(section, product_table):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("section", sorted(SCENES))
+@pytest.mark.parametrize("section", SECTIONS)
 def test_a_value_is_a_finite_number_or_none(section, product_table):
     """A result's values are finite numbers; an error row has none (the text ``none``)."""
     table = product_table(f"stress/{section}")
@@ -54,6 +56,7 @@ def test_a_value_is_a_finite_number_or_none(section, product_table):
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("stress/membrane")
 def test_membrane_results_passed_the_known_limits(product_table):
     """Every 2-D result at c = 0 was compared with the belt equation, every result at c = 0
     and ϱ = 0 with the capstan value, and every τ_max sweep with two results or more checked
@@ -68,6 +71,7 @@ def test_membrane_results_passed_the_known_limits(product_table):
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("stress/foundation")
 def test_foundation_results_passed_their_checks(product_table):
     t = product_table("stress/foundation")
     done = t[t["outcome"] == "result"]

@@ -1,6 +1,7 @@
 """derivations/surface.py against closed forms (sphere, torus, polar plane, cylinder) and the
 paper's surface of revolution (Section 2.3)."""
 
+import pytest
 import sympy as sp
 
 from derivations.surface import Surface, cylinder, paper_profile, revolution_surface, simp, x1, x2
@@ -54,6 +55,7 @@ def test_cylinder():
     assert all(g == 0 for gg in cyl.christoffel for row in gg for g in row)
 
 
+@pytest.mark.slow  # 5 s of simplification
 def test_components_of_ambient_vector_reconstruct_it():
     surf = revolution_surface()
     v = sp.Matrix([sp.Symbol("p"), sp.Symbol("q"), sp.Symbol("w")])
