@@ -284,8 +284,8 @@ stress:
       nu_F: [0.001, 0.01, 0.1, 1.0, 10.0, 100.0, 1000.0]
       tau_max: [1.0, 1.5, 2.0, 5.0, 10.0]       # from tau_max = tau0
       h: [0.0001, 0.001, 0.01, 0.1]
-    grids:                # the paper's scene on every grid of foundation.grid_study and on these,
-      - {n_x_contact: 4}  # the coarsest the solver allows in x, theta, r and all three
+    grids:                # the paper's scene on these: the coarsest the solver allows in x, theta,
+      - {n_x_contact: 4}  # r and all three (the grid study checks its own grids' solves)
       - {n_theta_contact: 3}
       - {n_r: 4}
       - {n_x_contact: 4, n_theta_contact: 3, n_r: 4}

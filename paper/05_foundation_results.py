@@ -361,8 +361,9 @@ else:
 # Every scene parameter swept alone to its extremes from the paper's scene (config
 # `stress.foundation`: Ē and ν_F over several decades, a₀ up to a nearly vanishing
 # thickness, τ_max from τ₀, h over three decades), on the grid study's coarsest grid or,
-# where its force balance fails, the figure grid; and the paper's scene on every grid of the
-# grid study and on the coarsest grids the solver allows. Each scene ends in a result
+# where its force balance fails, the figure grid; and the paper's scene on the coarsest grids
+# the solver allows (the grid study's own solves pass the same checks, or the study raises).
+# Each scene ends in a result
 # (friction condition, force balance, and the Ē/h similarity of the equations where the
 # sweeps hold a pair) or a named error saying what was reached (`model/foundation/stress.py`).
 # Shown when present.

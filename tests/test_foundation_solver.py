@@ -266,3 +266,17 @@ def test_grid_study_x_edge_sequence_reads_the_smallest_x_spacing():
         x = np.asarray(foundation_grid(scene, shape, stretch=entry["foundation_stretch"]).nodes[0])
         inside = x[np.abs(x) <= scene.ell + 1e-12]
         assert h == pytest.approx(np.diff(inside).min(), rel=1e-12)
+
+
+def test_grid_study_refuses_a_grid_that_fails_the_checks():
+    """Every solve of the grid study passes the stress suite's checks: a grid whose force
+    balance does not close raises, naming the study's figure and sequence."""
+    from small_config import small_config
+
+    from model.core.errors import ResolutionError
+    from model.foundation.products import grid_study
+
+    cfg = small_config()
+    cfg["foundation"]["grid_study"] = {"figure9": {"theta": [{"n_theta_contact": 3}]}}
+    with pytest.raises(ResolutionError, match="grid study figure9 theta"):
+        grid_study(cfg)

@@ -141,13 +141,12 @@ def test_the_similarity_check_fails_on_a_displacement_that_does_not_scale():
 
 def test_a_grid_the_force_balance_refuses_is_refined():
     """A scene refused on the first grid of ``refinement`` (ResolutionError: the force
-    balance) is solved on the next, and the row says so; the grid sweep adds the extra
-    grids after the grid study's."""
+    balance) is solved on the next, and the row says so; the grid sweep solves its own
+    grids."""
     cfg = copy.deepcopy(CONFIG)
     small = dict(n_x_contact=4, n_theta_contact=12, n_r=None, foundation_stretch=[2.0, 4.0],
                  theta_width=0.05, balance_rtol=0.2)  # fmt: skip
     cfg["foundation"]["numerics"].update(small)
-    cfg["foundation"]["grid_study"] = {}
     cfg["stress"]["foundation"] = {"refinement": [{"n_theta_contact": 3}, {}],
                                    "sweeps": {"E_bar": [10.0]}, "grids": [{"n_r": 4}]}
     t = foundation_stress.foundation(cfg)

@@ -75,8 +75,7 @@ PRODUCTS = {
                   "chart"))
           for name, function in (("nodes", "chart"), ("interpolation_error", "chart_error"))],
         Product("stress/foundation", "model.foundation.stress:foundation", (
-                "foundation.scene", "foundation.numerics", "foundation.grid_study",
-                "stress.foundation")),
+                "foundation.scene", "foundation.numerics", "stress.foundation")),
     )
 }  # fmt: skip
 

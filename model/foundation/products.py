@@ -182,7 +182,8 @@ def grid_study(cfg: dict) -> pd.DataFrame:
     x = ±ℓ, for "x_edge", the r-spacing for "r", the clustered θ-grid's width for "width",
     else the mean θ-spacing on ω), the x-grading ``stretch_x``, and the wall time of each
     solve (``solve_s``; from cold caches unless the scene and grid were solved before in this
-    process)."""
+    process). Every solve must pass `check` (the friction condition and the force balance), as
+    a stress-suite result does; the study raises otherwise."""
     rows = []
     for figure, sequences in cfg["foundation"]["grid_study"].items():
         scan = scenes(cfg, figure)  # Fig. 8: stiffest Ē; Fig. 9: thinnest; Fig. 10: middle a₀
@@ -191,7 +192,7 @@ def grid_study(cfg: dict) -> pd.DataFrame:
             for entry in grids:
                 num = numerics(cfg, figure, **study_grid(entry))
                 start = time.perf_counter()
-                sol = solve_scene(scene, num)
+                sol = check(solve_scene(scene, num), num, f"grid study {figure} {name} {entry}")
                 width = math.nan if num.theta_width is None else num.theta_width
                 h = {"x": 2 * scene.ell / num.n_x_contact,
                      "x_edge": float(np.diff(np.unique(sol.x)).min()),

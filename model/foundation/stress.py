@@ -1,7 +1,9 @@
 """Section 3.3 stress suite (results/stress/foundation.csv): every scene parameter of
 ``stress.foundation.sweeps`` swept to its extremes, one at a time from ``foundation.scene``,
-and the paper's scene on every grid of ``foundation.grid_study`` and on the coarsest grids
-the solver allows (``stress.foundation.grids``). Each scene ends as `model.core.stress` says.
+and the paper's scene on the coarsest grids the solver allows (``stress.foundation.grids``).
+Each scene ends as `model.core.stress` says. The grids of ``foundation.grid_study`` are not
+solved again here: the grid study applies the same checks to every one of its solves
+(`model.foundation.products.grid_study`; they are 80 % of this suite's time when repeated).
 
 A parameter scene is solved on the numerics overrides of ``stress.foundation.refinement`` in
 turn (the coarsest grid of the grid study first, then the figure grid): the next only when
@@ -24,7 +26,7 @@ import pandas as pd
 from model.core.stress import NONE, add_check, attempt, message, number, verdict
 from model.foundation.contact import solve_scene
 from model.foundation.grid import numerics_shape
-from model.foundation.products import base_scene, check, measures, numerics, study_grid
+from model.foundation.products import base_scene, check, measures, numerics
 
 SCENE_COLUMNS = ("E_bar", "a0", "nu_F", "tau_max", "h")
 VALUES = ("displacement_l2", "shear_resultant", "limiting_fraction", "force_imbalance",
@@ -38,30 +40,14 @@ def overrides_text(overrides: dict) -> str:
     return ", ".join(f"{k}={v}" for k, v in sorted(overrides.items())) or "foundation.numerics"
 
 
-def grids(cfg: dict) -> list[dict]:
-    """The numerics overrides of every distinct grid of ``foundation.grid_study`` (figures and
-    sequences in the sorted order of their names, as every mapping here: a job's
-    configuration file sorts its keys), then ``stress.foundation.grids``."""
-    out, seen = [], set()
-    for _, sequences in sorted(cfg["foundation"]["grid_study"].items()):
-        for _, entries in sorted(sequences.items()):
-            for entry in entries:
-                over = study_grid(entry)
-                key = numerics(cfg, **over)
-                if key not in seen:
-                    seen.add(key)
-                    out.append(over)
-    return out + [dict(g) for g in cfg["stress"]["foundation"]["grids"]]
-
-
 def scenes(cfg: dict):
     """(sweep, value as text, scene overrides, numerics overrides in turn) of every scene."""
     s = cfg["stress"]["foundation"]
     for parameter, values in sorted(s["sweeps"].items()):
         for v in values:
             yield parameter, number(v), {parameter: v}, s["refinement"]
-    for over in grids(cfg):
-        yield "grids", overrides_text(over), {}, [over]
+    for over in s["grids"]:
+        yield "grids", overrides_text(dict(over)), {}, [dict(over)]
 
 
 def _solve(cfg, scene_over, numerics_over, where):
