@@ -51,8 +51,8 @@ SHARED = {"figure6": "figure7", "figure10": "figure9",
           "forensics/foundation_summary": "forensics/foundation",
           "chart/interpolation_error": "chart/nodes"}  # fmt: skip
 HEAVIEST = ("tests/test_site.py",  # 235: the small workflow, the site, the report
-            "stress/foundation", "forensics/membrane",  # 190, 182
-            "forensics/foundation", "stress/membrane",  # 88, 55
+            "forensics/membrane", "forensics/foundation",  # 182, 88
+            "stress/membrane", "stress/foundation",  # 55, 50
             "tests/test_cluster.py", "figure9")  # 45, 41 (Figures 9 and 10)
 
 

@@ -51,12 +51,16 @@ def small_config() -> dict:
     cfg["forensics"]["foundation"]["uniform_grids"] = [[4, 12]]
     wp = cfg["work_precision"]
     wp["repeats"] = 1
-    wp["membrane"] = {
-        "scenes": {"barrel": {"tau_max": 2.0, "c": 0.1}},
-        "methods": {"p2": {"accuracy": 2, "grids": [[9, 5], [17, 9], [33, 17]]},
-                    "p4": {"accuracy": 4, "grids": [[13, 7], [25, 13], [49, 25]]}},
-        "reference": {"accuracy": 4, "grids": [[25, 13], [49, 25], [97, 49]]},
-    }  # fmt: skip
+    # every scene and method of the full study (a --configfile merges into it), on small grids
+    m_wp = wp["membrane"]
+    small = {2: [[9, 5], [17, 9], [33, 17]], 4: [[13, 7], [25, 13], [49, 25]],
+             "spectral": [[9, 5], [13, 7], [17, 9]]}  # fmt: skip
+    for method in m_wp["methods"].values():
+        method["grids"] = small[method["accuracy"]]
+    m_wp["reference"] = {"accuracy": "spectral", "grids": [[33, 17], [41, 21], [49, 25]]}
+    for scene in m_wp["scenes"].values():
+        if "reference" in scene:
+            scene["reference"]["grids"] = [[33, 17], [65, 33], [129, 65]]
     theta = [{"n_theta_contact": n, "theta_width": w} for n, w in ((6, 0.05), (12, 0.0125))]
     wp["foundation"] = {
         "scenes": {"figure8": {"E_bar": 10.0}},
