@@ -46,14 +46,17 @@ def product_table():
 # regression with the tests reading the same computation (products sharing one computation are
 # one group), the stress tables with tests/test_stress.py. The heaviest groups go first, so the
 # two workers end together; single-process durations measured on this 2-core machine, s.
+# (the foundation's forensic study reads Figure 9's solves on the figure grid: solve_scene's
+# cache)
 SHARED = {"figure6": "figure7", "figure10": "figure9",
           "forensics/membrane_summary": "forensics/membrane",
-          "forensics/foundation_summary": "forensics/foundation",
+          "forensics/foundation": "figure9", "forensics/foundation_summary": "figure9",
           "chart/interpolation_error": "chart/nodes"}  # fmt: skip
 HEAVIEST = ("tests/test_site.py",  # 235: the small workflow, the site, the report
-            "forensics/membrane", "forensics/foundation",  # 182, 88
+            "forensics/membrane",  # 182
+            "figure9",  # 41 + 88: Figures 9 and 10, the foundation's forensic study
             "stress/membrane", "stress/foundation",  # 55, 50
-            "tests/test_cluster.py", "figure9")  # 45, 41 (Figures 9 and 10)
+            "tests/test_cluster.py")  # 45
 
 
 def group(item) -> str:
