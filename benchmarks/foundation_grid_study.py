@@ -22,7 +22,7 @@ import numpy as np
 
 from model.core import config as configuration
 from model.core.convergence import observed_order, richardson_limit
-from model.core.errors import ParameterError
+from model.core.errors import ModelError, ParameterError
 from model.core.products import write_csv
 from model.foundation.products import grid_study
 
@@ -70,7 +70,11 @@ def main(argv=None) -> int:
         study = {figure: {"custom": grids} for figure in cfg["foundation"]["grid_study"]}
         cfg = {**cfg, "foundation": {**cfg["foundation"], "grid_study": study}}
     start = time.perf_counter()
-    table = grid_study(cfg)
+    try:
+        table = grid_study(cfg)
+    except ModelError as err:  # an inadmissible or unconverged solve: nothing is written
+        print(f"error: {err}", file=sys.stderr)
+        return 3
     add_orders(table)
     write_csv(table, args.out)
     print(f"grid study written to {args.out} in {time.perf_counter() - start:.1f} s",

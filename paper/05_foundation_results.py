@@ -362,7 +362,7 @@ else:
 # `stress.foundation`: Ē and ν_F over several decades, a₀ up to a nearly vanishing
 # thickness, τ_max from τ₀, h over three decades), on the grid study's coarsest grid or,
 # where its force balance fails, the figure grid; and the paper's scene on the coarsest grids
-# the solver allows (the grid study's own solves pass the same checks, or the study raises).
+# the solver allows (the grid study checks its own solves: column `balance_resolved`).
 # Each scene ends in a result
 # (friction condition, force balance, and the Ē/h similarity of the equations where the
 # sweeps hold a pair) or a named error saying what was reached (`model/foundation/stress.py`).

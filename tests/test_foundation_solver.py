@@ -268,15 +268,16 @@ def test_grid_study_x_edge_sequence_reads_the_smallest_x_spacing():
         assert h == pytest.approx(np.diff(inside).min(), rel=1e-12)
 
 
-def test_grid_study_refuses_a_grid_that_fails_the_checks():
-    """Every solve of the grid study passes the stress suite's checks: a grid whose force
-    balance does not close raises, naming the study's figure and sequence."""
+def test_grid_study_reports_a_grid_whose_force_balance_does_not_close():
+    """Every solve of the grid study is checked as a stress-suite result is: a grid whose
+    force balance does not close is marked ``balance_resolved`` False (not refused: a coarse
+    grid of a sequence), one that closes True."""
     from small_config import small_config
 
-    from model.core.errors import ResolutionError
     from model.foundation.products import grid_study
 
     cfg = small_config()
-    cfg["foundation"]["grid_study"] = {"figure9": {"theta": [{"n_theta_contact": 3}]}}
-    with pytest.raises(ResolutionError, match="grid study figure9 theta"):
-        grid_study(cfg)
+    cfg["foundation"]["grid_study"] = {"figure9": {"theta": [{"n_theta_contact": 3}, {}]}}
+    table = grid_study(cfg)
+    assert table["balance_resolved"].tolist() == [False, True]
+    assert table["force_imbalance"][0] > cfg["foundation"]["numerics"]["balance_rtol"]

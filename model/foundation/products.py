@@ -182,8 +182,10 @@ def grid_study(cfg: dict) -> pd.DataFrame:
     x = ±ℓ, for "x_edge", the r-spacing for "r", the clustered θ-grid's width for "width",
     else the mean θ-spacing on ω), the x-grading ``stretch_x``, and the wall time of each
     solve (``solve_s``; from cold caches unless the scene and grid were solved before in this
-    process). Every solve must pass `check` (the friction condition and the force balance), as
-    a stress-suite result does; the study raises otherwise."""
+    process). Every solve is checked as a stress-suite result is (`check`): the friction
+    condition must hold (InadmissibleScene otherwise), and ``balance_resolved`` says whether the
+    force balance closes to ``balance_rtol`` (a coarse grid of a sequence may not: measured,
+    Figure 8's Ē = 100 on θ-grid 30, w = 4e-5, by 1.4 %)."""
     rows = []
     for figure, sequences in cfg["foundation"]["grid_study"].items():
         scan = scenes(cfg, figure)  # Fig. 8: stiffest Ē; Fig. 9: thinnest; Fig. 10: middle a₀
@@ -192,7 +194,13 @@ def grid_study(cfg: dict) -> pd.DataFrame:
             for entry in grids:
                 num = numerics(cfg, figure, **study_grid(entry))
                 start = time.perf_counter()
-                sol = check(solve_scene(scene, num), num, f"grid study {figure} {name} {entry}")
+                sol = solve_scene(scene, num)
+                seconds = time.perf_counter() - start
+                try:
+                    check(sol, num, f"grid study {figure} {name} {entry}")
+                    resolved = True
+                except ResolutionError:  # a coarse grid of a sequence: reported, not refused
+                    resolved = False
                 width = math.nan if num.theta_width is None else num.theta_width
                 h = {"x": 2 * scene.ell / num.n_x_contact,
                      "x_edge": float(np.diff(np.unique(sol.x)).min()),
@@ -202,7 +210,7 @@ def grid_study(cfg: dict) -> pd.DataFrame:
                              "n_x_contact": num.n_x_contact,
                              "n_theta_contact": num.n_theta_contact, "theta_width": width,
                              "stretch_x": num.foundation_stretch[0],
-                             "h": h, "solve_s": time.perf_counter() - start,
+                             "h": h, "solve_s": seconds, "balance_resolved": resolved,
                              **measures(sol)})  # fmt: skip
     table = pd.DataFrame(rows)
     for col in ("displacement_l2", "shear_l2", "stress_l2", "displacement_l2_band",

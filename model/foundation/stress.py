@@ -2,8 +2,9 @@
 ``stress.foundation.sweeps`` swept to its extremes, one at a time from ``foundation.scene``,
 and the paper's scene on the coarsest grids the solver allows (``stress.foundation.grids``).
 Each scene ends as `model.core.stress` says. The grids of ``foundation.grid_study`` are not
-solved again here: the grid study applies the same checks to every one of its solves
-(`model.foundation.products.grid_study`; they are 80 % of this suite's time when repeated).
+solved again here (they were 80 % of this suite's time): the grid study checks every one of
+its solves, the friction condition strictly and the force balance per row
+(`model.foundation.products.grid_study`).
 
 A parameter scene is solved on the numerics overrides of ``stress.foundation.refinement`` in
 turn (the coarsest grid of the grid study first, then the figure grid): the next only when
