@@ -241,8 +241,11 @@ for label, sc in (("paper scene, nu_F = 1", scene), ("nu_F = 1e4, tau_max = tau0
 # shrinking with it), in x and in r, in the x-edge layer alone (x_edge: layers added toward
 # x = ±ℓ at a fixed grading ratio), and for Figure 9 in the width alone. It gives the
 # relative change to the next finer grid, the observed order of every three consecutive
-# grids, the Richardson limit and each grid's error against it, and the time per solve. From
-# the figure grid to the next finer one (largest over the three figures):
+# grids, the Richardson limit and each grid's error against it, and the time per solve. Each
+# solve is checked as a stress-suite result is: the friction condition strictly, the force
+# balance in `balance_resolved` (a coarse grid of a sequence may not close it to
+# `balance_rtol`; the rows that do not are listed below the tables). From the figure grid to
+# the next finer one (largest over the three figures):
 #
 # - **‖u‖** changes by at most {{ grid_displacement_l2_theta }} (θ), {{ grid_displacement_l2_x }}
 #   (x), {{ grid_displacement_l2_r }} (r), {{ grid_displacement_l2_x_edge }} (x_edge); the
@@ -270,6 +273,10 @@ if study.is_file():
                 f"{measure}_change", f"{measure}_order", f"{measure}_extrapolated",
                 f"{measure}_error_estimate"]  # fmt: skip
         print(g[[c for c in show if c in g.columns]].to_string(index=False), "\n")
+    open_balance = g[~g["balance_resolved"]]
+    print("force balance not closed to balance_rtol:",
+          open_balance[["figure", "sequence", "n_x_contact", "n_theta_contact", "n_r",
+                        "force_imbalance"]].to_string(index=False) if len(open_balance) else "none")
 else:
     print("results/foundation_grid_study.csv not present (run the workflow)")
 
