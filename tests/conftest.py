@@ -45,18 +45,18 @@ def product_table():
 # A group runs in one worker: a module's tests (its module fixtures are built once), a product's
 # regression with the tests reading the same computation (products sharing one computation are
 # one group), the stress tables with tests/test_stress.py. The heaviest groups go first, so the
-# two workers end together; single-process durations measured on this 2-core machine, s.
+# two workers end together; durations measured on this 2-core machine, s.
 # (the foundation's forensic study reads Figure 9's solves on the figure grid: solve_scene's
 # cache)
 SHARED = {"figure6": "figure7", "figure10": "figure9",
           "forensics/membrane_summary": "forensics/membrane",
           "forensics/foundation": "figure9", "forensics/foundation_summary": "figure9",
           "chart/interpolation_error": "chart/nodes"}  # fmt: skip
-HEAVIEST = ("tests/test_site.py",  # 235: the small workflow, the site, the report
-            "forensics/membrane",  # 182
-            "figure9",  # 41 + 88: Figures 9 and 10, the foundation's forensic study
-            "stress/membrane", "stress/foundation",  # 55, 50
-            "tests/test_cluster.py")  # 45
+HEAVIEST = ("forensics/membrane",  # 215 (on two workers, `bash scripts/test`)
+            "tests/test_site.py",  # 220: the small workflow, the site, the report
+            "figure9",  # 150: Figures 9 and 10, the foundation's forensic study
+            "stress/foundation", "stress/membrane",  # 61, 51
+            "tests/test_cluster.py")  # 44
 
 
 def group(item) -> str:
