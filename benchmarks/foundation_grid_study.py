@@ -20,9 +20,10 @@ import time
 
 import numpy as np
 
+from model.__main__ import guarded
 from model.core import config as configuration
 from model.core.convergence import observed_order, richardson_limit
-from model.core.errors import ModelError, ParameterError
+from model.core.errors import ParameterError
 from model.core.products import write_csv
 from model.foundation.products import grid_study
 
@@ -60,21 +61,23 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, stream=sys.stderr,
                         format="%(asctime)s %(name)s: %(message)s", datefmt="%H:%M:%S")
-    try:
-        cfg = configuration.load(args.config)
-    except ParameterError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
+    return guarded(study, args)  # a model error: one line, the CLI's exit status
+
+
+def study(args) -> int:
+    cfg = configuration.load(args.config)
     if args.grids:
-        grids = [[int(n) for n in g.split("x")] for g in args.grids.split(",")]
-        study = {figure: {"custom": grids} for figure in cfg["foundation"]["grid_study"]}
-        cfg = {**cfg, "foundation": {**cfg["foundation"], "grid_study": study}}
+        try:
+            grids = [[int(n) for n in g.split("x", 1)] for g in args.grids.split(",")]
+            if any(len(g) != 2 for g in grids):
+                raise ValueError
+        except ValueError:
+            raise ParameterError(f"--grids {args.grids!r}: expected n_x x n_theta pairs, "
+                                 "comma-separated, e.g. 10x60,20x60") from None  # fmt: skip
+        custom = {figure: {"custom": grids} for figure in cfg["foundation"]["grid_study"]}
+        cfg = {**cfg, "foundation": {**cfg["foundation"], "grid_study": custom}}
     start = time.perf_counter()
-    try:
-        table = grid_study(cfg)
-    except ModelError as err:  # an inadmissible or unconverged solve: nothing is written
-        print(f"error: {err}", file=sys.stderr)
-        return 3
+    table = grid_study(cfg)
     add_orders(table)
     write_csv(table, args.out)
     print(f"grid study written to {args.out} in {time.perf_counter() - start:.1f} s",

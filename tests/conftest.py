@@ -60,15 +60,10 @@ HEAVIEST = ("forensics/membrane",  # 215 (on two workers, `bash scripts/test`)
 
 
 def group(item) -> str:
-    """The xdist group of a test: its own mark, else its product's computation (regression),
-    else its module."""
+    """The xdist group of a test: its own mark (a product's computation, test_regression.py
+    and test_stress.py), else its module."""
     mark = item.get_closest_marker("xdist_group")
-    if mark is not None:
-        return mark.args[0]
-    name = getattr(item, "callspec", None) and item.callspec.params.get("name")
-    if item.module.__name__ == "test_regression" and name:
-        return SHARED.get(name, name)
-    return item.nodeid.split("::")[0]
+    return mark.args[0] if mark is not None else item.nodeid.split("::")[0]
 
 
 def pytest_collection_modifyitems(config, items):

@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from conftest import SLOW_PRODUCTS
+from conftest import SHARED, SLOW_PRODUCTS
 
 from model.core.products import PRODUCTS
 
@@ -73,8 +73,14 @@ def same_text(ref: str, new: str, t: dict) -> bool:
     return ref == new
 
 
-@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.slow) if n in SLOW_PRODUCTS
-                                  else n for n in sorted(PRODUCTS)])  # fmt: skip
+def product(name: str):
+    """The parameter of product ``name``: in the xdist group of its computation (shared with
+    the products and tests reading the same one, tests/conftest.py), slow if it is."""
+    marks = [pytest.mark.xdist_group(SHARED.get(name, name))]
+    return pytest.param(name, marks=marks + [pytest.mark.slow] * (name in SLOW_PRODUCTS))
+
+
+@pytest.mark.parametrize("name", [product(n) for n in sorted(PRODUCTS)])
 def test_product_matches_reference(name, product_table):
     reference_file = REFERENCE / f"{name}.csv"
     assert reference_file.is_file(), f"no {reference_file}: run scripts/update-references"
