@@ -11,10 +11,13 @@ grids: the Richardson value of `model.membrane.estimates.richardson` (observed o
 at the cost of the three solves; the ``<method>+sequence`` rows (collocation) are the finest
 of three consecutive grids at the cost of the three, what the products pay for a value with
 its estimate. ν* is the Richardson limit (finite differences) or the finest value
-(collocation) of the ``reference`` sequence, with its own error estimate (a scene may name its
+(collocation, or a sequence that is not monotone) of the ``reference`` sequence, with its own
+error estimate, and the CSV says which (a scene may name its
 own ``reference`` and its ``methods``; the rows whose error is below 3× the reference's are not
-resolved by it: ``resolved`` false). The operating point is the configured finest grid with the
-configured scheme: the value the products report (they pay for the coarser grids too).
+resolved by it: ``resolved`` false). A reference grid that a method has timed, with the same
+numerics, takes that solve's value instead of being solved again. The operating point is the
+configured finest grid with the configured scheme: the value the products report (they pay
+for the coarser grids too).
 
 Foundation (‖u‖_L²(ω) and the shear resultant): per scene and θ-grid (the clustered spectral
 grid of the figures, the uniform finite-difference grid), the solves of its sequence of
@@ -69,16 +72,16 @@ def timed(fn, repeats: int):
 
 
 def extrapolate(values, method: dict, grids=None):
-    """(limit, error estimate) of the last three values of a sequence: the Richardson limit of
-    a halving finite-difference sequence; the finest value of a collocation sequence (with
-    `richardson`'s estimate)."""
+    """(limit, error estimate, what the limit is) of the last three values of a sequence: the
+    Richardson limit of a halving finite-difference sequence; the finest value of a
+    collocation sequence or of one that is not monotone (with `richardson`'s estimate)."""
     accuracy = method["accuracy"]
     order = error_order(Numerics(accuracy=accuracy, grading=method.get("grading", (0.0, 0.0))))
     err, p = richardson(values, accuracy, grids, order)
     if accuracy == SPECTRAL or p == 0.0:  # collocation, or not monotone: no extrapolation
-        return float(values[-1]), err
-    return richardson_limit((2.0, 1.0), values[-2:], p), richardson_error((2.0, 1.0),
-                                                                           values[-2:], p)
+        return float(values[-1]), err, "finest value"
+    return (richardson_limit((2.0, 1.0), values[-2:], p),
+            richardson_error((2.0, 1.0), values[-2:], p), "Richardson limit")  # fmt: skip
 
 
 def membrane_numerics(cfg: dict, scene_spec: dict, method: dict, grid) -> Numerics:
@@ -112,14 +115,7 @@ def membrane(cfg: dict) -> pd.DataFrame:
         methods = spec.get("methods", list(wp["membrane"]["methods"]))
         spec = {k: v for k, v in spec.items() if k not in ("reference", "methods")}
         scene = scene_from(cfg, **{k: v for k, v in spec.items() if k != "friction"})
-        ref_grids = [tuple(g) for g in ref_spec["grids"]]
-        ref_values = [solve(scene, membrane_numerics(cfg, spec, ref_spec, g)).nu_F
-                      for g in ref_grids]  # fmt: skip
-        reference, ref_error = extrapolate(ref_values, ref_spec, ref_grids)
-        log.info("%s: reference nu_F = %.10f ± %.1e", name, reference, ref_error)
-        kind = ("finest value" if ref_spec["accuracy"] == SPECTRAL
-                else "Richardson limit")  # fmt: skip
-        ref_text = f"{kind} of accuracy {ref_spec['accuracy']} on {grid_label(ref_grids)}"
+        solved = {}  # ν_F per Numerics: a reference grid that a method timed is not solved again
         for method in methods:
             m = wp["membrane"]["methods"][method]
             scheme = (m["accuracy"], tuple(m.get("grading", (0.0, 0.0))))
@@ -129,6 +125,7 @@ def membrane(cfg: dict) -> pd.DataFrame:
                 seconds, sol = timed(lambda num=num, sc=scene: solve(sc, num), repeats)
                 values.append(sol.nu_F)
                 times.append(seconds)
+                solved[num] = sol.nu_F
                 rows.append({"scene": name, "method": method, "grid": grid_label([grid]),
                              "seconds": seconds, "value": sol.nu_F,
                              "operating_point": (grid, *scheme) == operating})  # fmt: skip
@@ -136,11 +133,17 @@ def membrane(cfg: dict) -> pd.DataFrame:
                          seconds, sol.nu_F)  # fmt: skip
             combined = "sequence" if m["accuracy"] == SPECTRAL else "richardson"
             for k in range(2, len(values)):
-                value, _ = extrapolate(values[k - 2 : k + 1], m, grids[k - 2 : k + 1])
+                value, _, _ = extrapolate(values[k - 2 : k + 1], m, grids[k - 2 : k + 1])
                 rows.append({"scene": name, "method": f"{method}+{combined}",
                              "grid": grid_label(grids[k - 2 : k + 1]),
                              "seconds": sum(times[k - 2 : k + 1]), "value": value,
                              "operating_point": False})  # fmt: skip
+        ref_grids = [tuple(g) for g in ref_spec["grids"]]
+        ref_nums = [membrane_numerics(cfg, spec, ref_spec, g) for g in ref_grids]
+        ref_values = [solved[n] if n in solved else solve(scene, n).nu_F for n in ref_nums]
+        reference, ref_error, kind = extrapolate(ref_values, ref_spec, ref_grids)
+        log.info("%s: reference nu_F = %.10f ± %.1e", name, reference, ref_error)
+        ref_text = f"{kind} of accuracy {ref_spec['accuracy']} on {grid_label(ref_grids)}"
         for row in rows:
             if row["scene"] == name:
                 row.update(reference=reference, reference_error=ref_error,
@@ -173,8 +176,17 @@ def foundation(cfg: dict) -> pd.DataFrame:
     for figure, overrides in wp["foundation"]["scenes"].items():
         scene = replace(base_scene(cfg), **{k: float(v) for k, v in overrides.items()})
         value = next(iter(overrides.values()))
+        solved, timed_rows = {}, []  # measures per Numerics: reference grids reuse the timed
+        for method, m in wp["foundation"]["methods"].items():
+            for grid in m["grids"]:
+                num = numerics(cfg, **{**m.get("numerics", {}), **grid})
+                seconds, sol = timed(lambda num=num, sc=scene: cold_solve(sc, num), repeats)
+                solved[num] = measures(sol)
+                timed_rows.append((method, num, "x".join(map(str, sol.shape)), seconds))
+                log.info("%s %s %s: %.2f s", figure, method, timed_rows[-1][2], seconds)
         ref_spec = wp["foundation"]["reference"]
-        ref = [measures(solve_scene(scene, numerics(cfg, **g))) for g in ref_spec["grids"]]
+        ref_nums = [numerics(cfg, **g) for g in ref_spec["grids"]]
+        ref = [solved[n] if n in solved else measures(solve_scene(scene, n)) for n in ref_nums]
         h = [np.pi / 2 / g["n_theta_contact"] for g in ref_spec["grids"]]
         limits = {}
         for measure in ("displacement_l2", "shear_resultant"):
@@ -183,22 +195,16 @@ def foundation(cfg: dict) -> pd.DataFrame:
             p = p if np.isfinite(p) and p > 0 else 1.0
             limits[measure] = (richardson_limit(h[-2:], v[-2:], p),
                                richardson_error(h[-2:], v[-2:], p))  # fmt: skip
-        for method, m in wp["foundation"]["methods"].items():
-            for grid in m["grids"]:
-                num = numerics(cfg, **{**m.get("numerics", {}), **grid})
-                seconds, sol = timed(lambda num=num, sc=scene: cold_solve(sc, num), repeats)
-                got = measures(sol)
-                for measure, (limit, error) in limits.items():
-                    rows.append({
-                        "scene": f"{figure} ({value:g})", "measure": measure,
-                        "method": method, "grid": "x".join(map(str, sol.shape)),
-                        "seconds": seconds, "value": got[measure], "reference": limit,
-                        "reference_error": error,
-                        "reference_method": "Richardson limit in theta of the clustered grid "
-                        + " -> ".join(str(g["n_theta_contact"]) for g in ref_spec["grids"]),
-                        "operating_point": num == num0,
-                    })  # fmt: skip
-                log.info("%s %s %s: %.2f s", figure, method, rows[-1]["grid"], seconds)
+        for method, num, grid, seconds in timed_rows:
+            for measure, (limit, error) in limits.items():
+                rows.append({
+                    "scene": f"{figure} ({value:g})", "measure": measure, "method": method,
+                    "grid": grid, "seconds": seconds, "value": solved[num][measure],
+                    "reference": limit, "reference_error": error,
+                    "reference_method": "Richardson limit in theta of the clustered grid "
+                    + " -> ".join(str(g["n_theta_contact"]) for g in ref_spec["grids"]),
+                    "operating_point": num == num0,
+                })  # fmt: skip
     table = pd.DataFrame(rows)
     table["error"] = ((table["value"] - table["reference"]) / table["reference"]).abs()
     table["reference_error"] = table["reference_error"] / table["reference"].abs()

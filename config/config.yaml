@@ -173,7 +173,7 @@ foundation:
         - {n_theta_contact: 30, theta_width: 4.0e-5}
         - {n_theta_contact: 60, theta_width: 1.0e-5}
         - {n_theta_contact: 120, theta_width: 2.5e-6}
-      x: [[16, 60], [30, 60], [60, 60]]
+      x: [[16, 60], [24, 60], [32, 60]]
       r: [{n_r: 41}, {n_r: 61}, {n_r: 81}]
       x_edge: &x_edge     # x-edge layers added at a fixed grading ratio (2.1-2.2 per node):
         - {n_x_contact: 16, foundation_stretch: [256.0, 131072.0]}   # smallest x-spacing
@@ -184,7 +184,7 @@ foundation:
         - {n_theta_contact: 30, theta_width: 4.0e-5}
         - {n_theta_contact: 60, theta_width: 1.0e-5}
         - {n_theta_contact: 120, theta_width: 2.5e-6}
-      x: [[16, 60], [30, 60], [60, 60]]
+      x: [[16, 60], [24, 60], [32, 60]]
       r: [{n_r: 41}, {n_r: 61}, {n_r: 81}]
       x_edge: *x_edge
       width: [{theta_width: 1.6e-4}, {theta_width: 4.0e-5}, {theta_width: 1.0e-5},
@@ -194,7 +194,7 @@ foundation:
         - {n_theta_contact: 30, theta_width: 4.0e-5}
         - {n_theta_contact: 60, theta_width: 1.0e-5}
         - {n_theta_contact: 120, theta_width: 2.5e-6}
-      x: [[16, 60], [30, 60], [60, 60]]
+      x: [[16, 60], [24, 60], [32, 60]]
       r: [{n_r: 41}, {n_r: 61}, {n_r: 81}]
       x_edge: *x_edge
   fields_dir: null        # directory for per-scene fields (.npz), "{figure}" replaced by the
@@ -209,11 +209,11 @@ work_precision:
       barrel: {tau_max: 2.0, c: 0.1}
       saddle: {tau_max: 1.5, c: -0.1}
       law8:               # (8) converges at order 1-2 only: its reference is second order,
-        tau_max: 1.5        # and only the finite differences are compared on it
-        c: 0.0
-        friction: law8
+        tau_max: 1.5        # and only the finite differences are compared on it. Not
+        c: 0.0              # monotone, so the finest value +- the last change (9.8e-5);
+        friction: law8      # 1025 x 193 (59 s) gave 0.2037329, 5.9e-5 from it (2026-12-22)
         methods: [p2, p4]
-        reference: {accuracy: 2, grids: [[257, 49], [513, 97], [1025, 193]]}
+        reference: {accuracy: 2, grids: [[129, 25], [257, 49], [513, 97]]}  # p2's, reused
     methods:              # scheme (accuracy, grading) and grid sequence: finite differences
       p2: {accuracy: 2, grids: [[33, 7], [65, 13], [129, 25], [257, 49], [513, 97]]}  # halving
       p4: {accuracy: 4, grids: [[25, 7], [49, 13], [97, 25], [193, 49]]}

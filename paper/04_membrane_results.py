@@ -306,9 +306,9 @@ if forensic is not None:
 # work_precision`): per scene (a barrel, a saddle, law (8) on the cylinder) and method, the
 # run time of a single-threaded solve (the median of repeated solves, from the default
 # initial guess) against the error of ν_F, the reference being the finest value of a
-# collocation sequence (the Richardson limit of second-order differences for law (8); stated
-# in the table, with its own error estimate). The methods: second- and fourth-order
-# differences on uniform grids (`accuracy: 2, 4`, the generated stencils of
+# collocation sequence (for law (8) the finest of second-order differences, whose sequence
+# is not monotone; stated in the table, with its own error estimate). The methods: second-
+# and fourth-order differences on uniform grids (`accuracy: 2, 4`, the generated stencils of
 # `derivations/stencils.py`), fourth order on nodes clustered toward the edges
 # (`p4_graded`: the corners where a traction edge meets a free edge limit the uniform
 # grids' order), and Chebyshev collocation (`spectral`, the default). Collocation reaches
