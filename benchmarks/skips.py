@@ -19,7 +19,7 @@ import pandas as pd
 import yaml
 
 from model.foundation.contact import ContactSolver
-from model.foundation.products import numerics, scenes
+from model.foundation.products import measures, numerics, scenes
 from model.foundation.responses import _unit_responses
 from model.membrane.products import answer, nu_F_on_grids, plan_from, scene_from
 
@@ -94,6 +94,23 @@ def main(argv=None) -> int:
     row("Figure 8 (3 values of E_bar)", "the foundation's mode responses per scene",
         "one response for E_bar = 1, scaled by 1/E_bar", median_time(scan8, r, clear),
         median_time(scan8_cold, r))
+    fig8_scan = [sc for _, sc in scenes(cfg, "figure8")[:4]]  # the multiplicity shows at Ē = 30
+
+    def scan8_warm():
+        start = None
+        for sc in fig8_scan:
+            start = ContactSolver(sc, num).solve(start=start)
+
+    cold = [measures(ContactSolver(sc, num).solve()) for sc in fig8_scan]
+    start, moved = None, 0.0
+    for sc, c in zip(fig8_scan, cold, strict=True):
+        start = ContactSolver(sc, num).solve(start=start)
+        moved = max(moved, abs(measures(start)["displacement_l2"] / c["displacement_l2"] - 1))
+    row(f"Figure 8 ({len(fig8_scan)} values of E_bar), not adopted",
+        "every scene from the bonded solve",
+        f"the previous scene's load and limiting map: another discrete KKT point, ‖u‖ moved by "
+        f"up to {moved:.1e} (paper/errata.md)", median_time(scan8_warm, r),
+        median_time(lambda: [ContactSolver(sc, num).solve() for sc in fig8_scan], r))
     sc9 = scenes(cfg, "figure9")[0][1]
     row("Figures 8-10 (one scene)", "both x-halves of the loads",
         "the x -> -x symmetric loads only (x_symmetric)",

@@ -130,6 +130,25 @@ def test_limiting_zone_starts_at_the_pulled_edge(limiting_full):
     assert not lim[nx // 2, nt // 2]
 
 
+def test_a_warm_start_from_a_neighbouring_scene_ends_at_a_kkt_point():
+    """From the previous scene's load and limiting map (a scan's warm start; not used by the
+    products, paper/errata.md) the iteration must still meet the Newton tolerance before it
+    stops: the first step is not the linear bonded one, and from Ē/1.01 the map does not
+    change after it (stopping there left a residual of 5e-8). It ends at the discrete KKT
+    conditions in fewer steps; ‖u‖ may differ from the cold solve by another KKT point's."""
+    scene = Scene(**PAPER)
+    _, previous = solve(dataclasses.replace(scene, E_bar=scene.E_bar / 1.01))
+    solver, cold = solve(scene)
+    warm = solver.solve(start=previous)
+    tol = 1e-10 * np.abs(warm.u).max()
+    assert warm.residual < 1e-10, f"stopped before converging: residual {warm.residual:.3g}"
+    assert warm.indicator.max() <= tol and np.abs(warm.indicator[warm.limiting]).max() <= tol
+    assert (warm.multiplier[warm.limiting] >= 0).all()
+    assert warm.newton_iterations < cold.newton_iterations
+    norm = [np.sqrt(s.weights @ s.displacement_squared) for s in (cold, warm)]
+    assert abs(norm[1] / norm[0] - 1) < 1e-3
+
+
 BONDED = {**PAPER, "nu_F": 1e4, "tau_max": 1.0}  # τ₀ = τ_max: u³ < 0 on all of ω̄ here
 
 

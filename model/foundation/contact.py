@@ -69,12 +69,14 @@ class Solution:
 class ContactSolver(ReducedProblem):
     """The friction iteration on the reduced problem of one scene and grid (module docstring)."""
 
-    def solve(self) -> Solution:
-        """Bonded solve, then a semismooth Newton (primal–dual active-set) iteration if the
-        friction condition fails anywhere (see module docstring): each step updates the
-        limiting map from (g, λ) and takes one Newton step on it; it stops when the map is
-        unchanged after a step that met the Newton tolerance (a step on a map without
-        limiting nodes is linear and exact).
+    def solve(self, start: Solution | None = None) -> Solution:
+        """Bonded solve (or, with ``start``, a Newton step from that solution's load and
+        limiting map: a warm start, which can end at another discrete KKT point, so the
+        products do not use it; paper/errata.md, Section 3.3), then a semismooth Newton
+        (primal–dual active-set) iteration if the friction condition fails anywhere (see
+        module docstring): each step updates the limiting map from (g, λ) and takes one
+        Newton step on it; it stops when the map is unchanged after a step that met the
+        Newton tolerance (a step on a map without limiting nodes is linear and exact).
 
         Two-cycles: nodes at the limit (g ≈ 0 and λ ≈ 0) can flip sides at every step, the
         discrete complementarity being degenerate there. Then the map is frozen with those
@@ -83,11 +85,15 @@ class ContactSolver(ReducedProblem):
         max λ (reported as ``multiplier_violation``); otherwise it raises."""
         num = self.numerics
         tol, rtol, max_it = num.friction_rtol, num.newton_rtol, num.newton_max_iterations
-        limiting = np.zeros(self.n, dtype=bool)
-        y, step = self.newton_step(np.zeros(self.rows_kept.size), limiting)
+        if start is None:
+            limiting, y0 = np.zeros(self.n, dtype=bool), np.zeros(self.rows_kept.size)
+        else:
+            limiting, y0 = start.limiting.copy(), start.load
+        y, step = self.newton_step(y0, limiting)
         history = [{"limiting": 0, "step": step}]
         maps = [limiting]
-        converged, changes, frozen = True, 0, 0
+        converged = step <= rtol or not limiting.any()  # the bonded step is linear: exact
+        changes, frozen = 0, 0
         where = (f"(E_bar = {self.scene.E_bar}, a0 = {self.scene.a0}, nu_F = "
                  f"{self.scene.nu_F}, grid {self.shape})")  # fmt: skip
         while True:
