@@ -1,8 +1,12 @@
 # Which computation gives the paper's Figures 6, 7 and 10 (results/forensics/): Figure 7's
 # scenes with every reading of the tangential operator and each closure (Section 2.3), and the
 # readings of the Section 3.3 surface measures and grid over Figure 9's a0 sweep. Each data
-# job runs its independent solves on MODEL_WORKERS = threads processes, one BLAS thread each.
-# `snakemake --cores 2 forensics` makes them all.
+# job runs its independent solves on MODEL_WORKERS = threads processes, one BLAS thread each:
+# one by default (`--set-threads forensics_data=N` for more). With two on 2 cores the membrane
+# job used 1.55 cores and the foundation job 1.07, and neither could start until both cores
+# were free while single-threaded jobs kept one busy: a fresh reproduction's Snakemake took
+# 738 s, 423 s of them with one job running; single-threaded, and the grid study too, 633 s
+# (2026-12-22). `snakemake --cores 2 forensics` makes them all.
 
 SECTION_FORENSICS = "Which computation gives the paper's Figures 6, 7 and 10"
 FORENSICS = {"membrane": ["forensics/membrane", "forensics/membrane_summary"],
@@ -30,9 +34,10 @@ rule forensics_data:
         "logs/forensics/{section}.log",
     benchmark:
         "logs/benchmarks/forensics_data/forensics/{section}.tsv"
+    priority: -10  # after the paper's outputs
     conda:
         "../envs/paper.yaml"
-    threads: 2
+    threads: 1
     resources:
         mem_mb=lambda w: 3000 if w.section == "membrane" else 6000,
     shell:

@@ -78,12 +78,12 @@ rule foundation_grid_study:
         "logs/foundation_grid_study.log",
     benchmark:
         "logs/benchmarks/foundation_grid_study/foundation_grid_study.tsv"
-    priority: -10
+    priority: -9  # after the paper's outputs (0), first of the studies (-10): the longest job
     conda:
         "../envs/paper.yaml"
-    threads: 2
+    threads: 1  # 174 s on one thread, 158 s on two (2026-12-22): the second core does more
     resources:
-        mem_mb=12000,  # measured max RSS: see benchmarks/foundation_grid_study.py
+        mem_mb=3000,  # measured max RSS: 2.2 GB (x to n_x = 32, 2026-12-22)
     shell:
         "OPENBLAS_NUM_THREADS={threads} python benchmarks/foundation_grid_study.py "
         "--config {input.cfg:q} --out {output:q} 2> {log:q}"

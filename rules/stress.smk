@@ -26,7 +26,7 @@ rule stress_data:
     priority: -10
     threads: 1
     resources:
-        mem_mb=6000,  # measured max RSS: 5.4 GB (foundation, the grid study's 121 x 161 x 61)
+        mem_mb=2000,  # measured max RSS: 1.24 GB (membrane), 0.69 GB (foundation), 2026-12-22
     shell:
         "OPENBLAS_NUM_THREADS={threads} python -m model run stress/{wildcards.section} "
         "--config {input.cfg:q} --out {output:q} 2> {log:q}"
