@@ -50,11 +50,12 @@ EQUATION_NAMES = {"interior": ("tangential_1", "tangential_2"),
 
 
 def slip_size(speed2, regularised=False):
-    """|u| = (u_α u^α)^{1/2}, or, regularised (Eqs. 6–7), ε where |u| < ε."""
-    size = sp.sqrt(speed2)
+    """|u| = (u_α u^α)^{1/2}, or, regularised (Eqs. 6–7), ε where |u| < ε: written
+    (max(u_α u^α, ε²))^{1/2}, whose generated code, unlike a Piecewise's, evaluates no branch
+    singular at u = 0 (its derivative is a Heaviside factor, not a select over |u|^{-3})."""
     if regularised:
-        size = sp.Piecewise((size, size >= eps), (eps, True))
-    return size
+        return sp.sqrt(sp.Max(speed2, eps**2))
+    return sp.sqrt(speed2)
 
 
 def friction_law(u, speed2, f3, regularised=False):

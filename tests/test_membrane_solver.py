@@ -117,6 +117,17 @@ def test_nu_F_independent_of_eps():
     assert abs(a - b) < 1e-10
 
 
+def test_regularised_law_is_finite_where_the_slip_vanishes():
+    """Eqs. (6)–(7) at u = 0 (the initial guess's gauge edge): the generated residual and
+    Jacobian evaluate no singular branch, so no floating-point error is raised there."""
+    problem = MembraneProblem(BASE, LAW8)
+    X = problem.initial_guess(0.2)
+    assert np.min(np.hypot(*(problem.op.split(X[: problem.op.size])))) == 0.0
+    with np.errstate(all="raise"):
+        F, J = problem.full_residual(X), problem.full_jacobian(X)
+    assert np.all(np.isfinite(F)) and np.all(np.isfinite(J.data))
+
+
 def test_gauge_dependence_is_monotone_and_kinetic_limit():
     """ν_F falls as the rigid rotation lifts u² on ∂ω_T0; a large lift gives the kinetic value."""
     nus = [solve(BASE, replace(LAW8, gauge="t0_mean", gauge_offset=o)).nu_F
