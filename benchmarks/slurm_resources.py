@@ -27,7 +27,9 @@ import pandas as pd
 import yaml
 
 RUNTIME_MARGIN = 3.0  # a cluster node may be slower than the machine measured, and shared
-MEMORY_MARGIN = 1.5
+MEMORY_MARGIN = 2.5  # Snakemake samples max_rss and misses short peaks: the grid study's
+# sampled 1.0-1.2 GB against a 2.2 GB peak (/usr/bin/time), the membrane stress suite's
+# 0.68-1.1 GB against 1.24 GB (2026-12-22)
 MIN_RUNTIME = 5  # minutes: below it the queue's granularity
 MIN_MEM_MB = 500
 SECTION = "set-resources:"
