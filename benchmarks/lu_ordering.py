@@ -7,10 +7,11 @@ the first could serve the rest: ``splu(A[:, inverse(perm_c)], permc_spec="NATURA
 same fill (SciPy's ``perm_c`` is the inverse of the column selection: ``A[:, perm_c]`` itself
 has about 20x the fill). This times both on the barrel scene (tau_max = 2, c = 0.1) at the
 study's grids, back to back, then a forensic scan with each (alternating, medians of
-``--repeats``) and the share of its time in the factorisation. Measured 2026-12-22 (5 and 7
-repeats): 1.17-1.24x per factorisation, 44 % of a scan in it, 1.03-1.06x per scan, the same
-ν_F to the bit; not adopted (a store of sparsity patterns for a few per cent of the
-second-order scans, within the run-to-run spread of this machine).
+``--repeats``) and the share of its time in the factorisation. Measured 2026-12-22 (three
+runs, 5 to 7 repeats): 1.07-1.59x per factorisation (1.17-1.24x in two of them), 44 % of a
+scan in it, 1.03-1.06x per scan, the same ν_F to the bit; not adopted (a store of
+sparsity patterns for a few per cent of the second-order scans, within the run-to-run
+spread of this machine).
 
     OPENBLAS_NUM_THREADS=1 python benchmarks/lu_ordering.py [--repeats 5]
 """
@@ -27,19 +28,11 @@ import time
 import numpy as np
 import scipy.sparse.linalg as spla
 import yaml
+from skips import median_time  # benchmarks/skips.py (this directory is on sys.path)
 
 from model.membrane import forensics, grid, solver
 from model.membrane.products import plan_from, scene_from
 from model.membrane.solver import MembraneProblem
-
-
-def median_time(fn, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
 
 
 def ordering_rows(cfg: dict, grids, repeats: int) -> list[str]:
@@ -51,10 +44,8 @@ def ordering_rows(cfg: dict, grids, repeats: int) -> list[str]:
         A = problem.full_jacobian(problem.initial_guess(0.3)).tocsc()
         order = np.argsort(spla.splu(A).perm_c)
         fresh = median_time(lambda: spla.splu(A), repeats)  # noqa: B023
-        stored = median_time(lambda: spla.splu(A[:, order], permc_spec="NATURAL"),  # noqa: B023
-                             repeats)  # fmt: skip
-        fill = [lu.L.nnz + lu.U.nnz for lu in (spla.splu(A),
-                                               spla.splu(A[:, order], permc_spec="NATURAL"))]
+        stored = median_time(lambda: OrderedLU(A, order), repeats)  # noqa: B023
+        fill = [lu.L.nnz + lu.U.nnz for lu in (spla.splu(A), OrderedLU(A, order).lu)]
         rows.append(f"{n1}x{n2}: COLAMD each time {fresh:.4f} s, stored order {stored:.4f} s "
                     f"({fresh / stored:.2f}x); fill {fill[0]} and {fill[1]}")  # fmt: skip
     return rows
@@ -79,7 +70,7 @@ def shared_order_factorise():
 
     def factorise(A, dense):
         if dense:
-            return grid.DenseLU(A)
+            return grid.factorise(A, dense)
         A = A.tocsc()
         key = (A.shape, A.indptr.tobytes(), A.indices.tobytes())
         if key in orders:
@@ -130,6 +121,8 @@ def main(argv=None) -> int:
     parser.add_argument("--config", default="config/config.yaml")
     parser.add_argument("--repeats", type=int, default=5)
     args = parser.parse_args(argv)
+    if args.repeats < 1:
+        parser.error(f"--repeats {args.repeats}: must be at least 1")
     with open(args.config) as f:
         cfg = yaml.safe_load(f)
     for row in ordering_rows(cfg, [(129, 25), (257, 49)], args.repeats) + scan_rows(
