@@ -1,24 +1,23 @@
 """What sharing the sparse LU's column ordering along a scan would save (measured, not adopted).
 
-Second-order differences (the forensic study's scans, law (8)'s variant) factorise the
-bordered Jacobian with SciPy's SuperLU, which orders the columns (COLAMD) at every
-factorisation. Scenes of a c-scan on one grid share the sparsity pattern, so the ordering of
-the first could serve the rest: ``splu(A[:, inverse(perm_c)], permc_spec="NATURAL")``, the
-same fill (SciPy's ``perm_c`` is the inverse of the column selection: ``A[:, perm_c]`` itself
-has about 20x the fill). This times both on the barrel scene (tau_max = 2, c = 0.1) at the
-study's grids, back to back, then a forensic scan with each (alternating, medians of
-``--repeats``) and the share of its time in the factorisation. Measured 2026-12-22 (three
-runs, 5 to 7 repeats): 1.07-1.59x per factorisation (1.17-1.24x in two of them), 44 % of a
-scan in it, 1.03-1.06x per scan, the same ν_F to the bit; not adopted (a store of
-sparsity patterns for a few per cent of the second-order scans, within the run-to-run
-spread of this machine).
+Second-order differences (law (8)'s variant; the forensic study's scans before collocation,
+`forensic_numerics.SECOND_ORDER`) factorise the bordered Jacobian with SciPy's SuperLU, which
+orders the columns (COLAMD) at every factorisation. Scenes of a c-scan on one grid share the
+sparsity pattern, so the ordering of the first could serve the rest:
+``splu(A[:, inverse(perm_c)], permc_spec="NATURAL")``, the same fill (SciPy's ``perm_c`` is
+the inverse of the column selection: ``A[:, perm_c]`` itself has about 20x the fill). This
+times both on the barrel scene (tau_max = 2, c = 0.1) at the study's grids, back to back, then
+a forensic scan with each (alternating, medians of ``--repeats``) and the share of its time in the
+factorisation. Measured 2026-12-22 (three runs, 5 to 7 repeats): 1.07-1.59x per factorisation
+(1.17-1.24x in two of them), 44 % of a scan in it, 1.03-1.06x per scan, the same ν_F to the
+bit; not adopted (a store of sparsity patterns for a few per cent of the second-order scans,
+within the run-to-run spread of this machine).
 
     OPENBLAS_NUM_THREADS=1 python benchmarks/lu_ordering.py [--repeats 5]
 """
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import json
 import statistics
@@ -27,8 +26,8 @@ import time
 
 import numpy as np
 import scipy.sparse.linalg as spla
-import yaml
-from skips import median_time  # benchmarks/skips.py (this directory is on sys.path)
+from forensic_numerics import second_order  # benchmarks/ (this directory is on sys.path)
+from skips import config_and_repeats, median_time
 
 from model.membrane import forensics, grid, solver
 from model.membrane.products import plan_from, scene_from
@@ -83,10 +82,11 @@ def shared_order_factorise():
 
 
 def scan_rows(cfg: dict, repeats: int) -> list[str]:
-    """One forensic scan (derived reading and balance, τ_max = 2, Figure 7's c ≠ 0) with
-    each factorisation, alternating, and the time in ``splu`` of the present one."""
+    """One forensic scan (derived reading and balance, τ_max = 2, Figure 7's c ≠ 0, on
+    `forensic_numerics.SECOND_ORDER`) with each factorisation, alternating, and the time in
+    ``splu`` of the present one."""
     cs = tuple(k / 40 for k in cfg["membrane"]["figure7"]["c_over_40"] if k != 0)
-    cfg_json = json.dumps(cfg, sort_keys=True)
+    cfg_json = json.dumps(second_order(cfg), sort_keys=True)
     spent = [0.0]
 
     def present(A, dense):
@@ -117,16 +117,8 @@ def scan_rows(cfg: dict, repeats: int) -> list[str]:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--config", default="config/config.yaml")
-    parser.add_argument("--repeats", type=int, default=5)
-    args = parser.parse_args(argv)
-    if args.repeats < 1:
-        parser.error(f"--repeats {args.repeats}: must be at least 1")
-    with open(args.config) as f:
-        cfg = yaml.safe_load(f)
-    for row in ordering_rows(cfg, [(129, 25), (257, 49)], args.repeats) + scan_rows(
-            cfg, args.repeats):  # fmt: skip
+    cfg, repeats = config_and_repeats(__doc__, argv, 5)
+    for row in ordering_rows(cfg, [(129, 25), (257, 49)], repeats) + scan_rows(cfg, repeats):
         print(row)
     return 0
 

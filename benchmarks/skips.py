@@ -24,6 +24,19 @@ from model.foundation.responses import _unit_responses
 from model.membrane.products import answer, nu_F_on_grids, plan_from, scene_from
 
 
+def config_and_repeats(description: str, argv, repeats: int) -> tuple[dict, int]:
+    """(the configuration of ``--config``, ``--repeats``) of a benchmark's command line; a
+    repeat count below 1 exits 2 naming it."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("--config", default="config/config.yaml")
+    parser.add_argument("--repeats", type=int, default=repeats)
+    args = parser.parse_args(argv)
+    if args.repeats < 1:
+        parser.error(f"--repeats {args.repeats}: must be at least 1")
+    with open(args.config) as f:
+        return yaml.safe_load(f), args.repeats
+
+
 def median_time(fn, repeats: int, before=None) -> float:
     times = []
     for _ in range(repeats):

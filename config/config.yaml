@@ -99,10 +99,12 @@ forensics:
                           # annihilates it too; measured once (2026-12-17), its curves then fall
                           # for c != 0 as with either closure
     numerics:             # overrides of membrane.numerics (kinetic friction throughout)
-      accuracy: 2         # second-order differences, on which the study was made
-      grids: [[33, 7], [65, 13], [129, 25]]   # one halving coarser than the figures' ...
-      target_error: 1.0e-4                    # ... refined once where the Richardson error
-      max_refinements: 1                      # exceeds this or the sequence is not asymptotic
+      accuracy: spectral  # collocation, as the figures: errors <= 9.5e-6 (<= 4.6e-3 with
+                          # second-order differences on 33x7 -> 257x49, in twice the time;
+                          # paper/errata.md)
+      grids: [[25, 13], [33, 17], [41, 21]]   # one step coarser than the figures' ...
+      target_error: 1.0e-6                    # ... refined once where the error estimate
+      max_refinements: 1                      # exceeds this or the sequence does not contract
     closure_numerics:     # per closure, further overrides
       eq10_sqrt2:         # (10)'s sqrt2 fails the baseline criterion at c = 0 by 0.057 (0.1376
         max_refinements: 0  # against 0.195): its curves show the shape only, not refined
@@ -110,7 +112,7 @@ forensics:
       offsets: [-1.0e-4, 1.0e-4]              # (u2 on dw_T0 ~ -2e-3 ... 0), against offset 0
       tau_max: 1.5
       c_over_40: [-4, 5]
-      grid: [65, 13]
+      grid: [33, 17]      # the second grid of the scans
     paper:                # "reproduces the paper": all four criteria (model/membrane/forensics.py)
       tau_max: 1.5        # the baseline scene (c = 0, membrane.scene otherwise)
       baseline_nu_F: 0.195  # Section 2.3

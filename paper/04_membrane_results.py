@@ -252,8 +252,10 @@ for name in ("figure4", "figure5", "figure6", "figure7", "sensitivity"):
 # ∂^β), `typo_only` (τ from the printed ∇₂u²) and `printed` (the printed component forms).
 # Each is solved with the derived balance and with relation (10)'s √2; the readings that
 # annihilate the rotation also without a balance row (their own compatibility). Figure 7's
-# scenes each, on the grids of `forensics.membrane.numerics` (refined once where the
-# Richardson error exceeds its target or the sequence is not asymptotic); the cylinder's scenes
+# scenes each, by collocation as the figures, on the grids of `forensics.membrane.numerics`
+# (refined once where the error estimate exceeds its target or the sequence does not
+# contract; second-order differences took twice the time for errors up to 4.6e-3 and
+# understated them in 100 of the 714 rows, paper/errata.md); the cylinder's scenes
 # once (every reading is the derived operator on the cylinder, tests/test_readings.py). The
 # four criteria of "reproduces the paper" are in `model/membrane/forensics.py`; each is decided
 # with the error estimates.

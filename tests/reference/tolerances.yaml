@@ -109,14 +109,16 @@ figure10:
     multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
     force_imbalance: {rtol: 0.0, atol: 1.0e-9}
 # The forensic study (results/forensics/). Membrane: the same Newton-converged nu_F as the
-# figures (|d nu_F| < 1e-11, continuation in c in a fixed order whatever the number of
-# workers), so nu_F, nu_F_error, the slack (the uniform force, a Newton unknown of size
-# <= 1.6, converged to the same relative step) and the summary's values take the figures'
-# atol 1e-9, observed_order 1e-4 (a log of a ratio of differences ~1e-5 .. 1e-3). gauge_spread
+# figures (collocation, |d nu_F| < 1e-11, continuation in c in a fixed order whatever the
+# number of workers), so nu_F, nu_F_error, the slack (the uniform force, a Newton unknown of
+# size <= 1.6, converged to the same relative step) and the summary's values take the
+# figures' atol 1e-9, observed_order 1e-4 (a log of a ratio of differences ~1e-8 .. 1e-5;
+# measured against this reference with 2 BLAS threads: nu_F 6.8e-14, nu_F_error 9.8e-14,
+# slack 1.8e-13, observed_order 1.4e-5, the same grids and asymptotic flags). gauge_spread
 # is a difference of two nu_F: round-off (~1e-15) for the readings that annihilate the
 # rotation, 1e-5 .. 4e-5 for the others; atol 1e-9 as nu_F. c_at_min_* are nodes of the c
 # grid and the criteria booleans compare exactly: their margins (the gaps between
-# neighbouring nu_F against the summed errors) are >= 1e-5, far above this noise.
+# neighbouring nu_F against the summed errors) are >= 8.8e-6, far above this noise.
 forensics/membrane:
   default: {rtol: 0.0, atol: 1.0e-9}
   columns:
