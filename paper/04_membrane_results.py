@@ -254,8 +254,8 @@ for name in ("figure4", "figure5", "figure6", "figure7", "sensitivity"):
 # annihilate the rotation also without a balance row (their own compatibility). Figure 7's
 # scenes each, by collocation as the figures, on the grids of `forensics.membrane.numerics`
 # (refined once where the error estimate exceeds its target or the sequence does not
-# contract; second-order differences took twice the time for errors up to 4.6e-3 and
-# understated them in 100 of the 714 rows, paper/errata.md); the cylinder's scenes
+# contract; second-order differences took twice the time, for larger errors that their
+# estimates understated in places: paper/errata.md); the cylinder's scenes
 # once (every reading is the derived operator on the cylinder, tests/test_readings.py). The
 # four criteria of "reproduces the paper" are in `model/membrane/forensics.py`; each is decided
 # with the error estimates.
