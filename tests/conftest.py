@@ -52,9 +52,9 @@ SHARED = {"figure6": "figure7", "figure10": "figure9",
           "forensics/membrane_summary": "forensics/membrane",
           "forensics/foundation": "figure9", "forensics/foundation_summary": "figure9",
           "chart/interpolation_error": "chart/nodes"}  # fmt: skip
-HEAVIEST = ("tests/test_site.py",  # 230: the small workflow, the site, the report
-            "figure9",  # 150: Figures 9 and 10, the foundation's forensic study
-            "forensics/membrane",  # 100 (collocation; 196 with second-order differences)
+HEAVIEST = ("tests/test_site.py",  # 215: the small workflow, the site, the report
+            "figure9",  # 140: Figures 9 and 10, the foundation's forensic study
+            "forensics/membrane",  # 95 (collocation; 196 with second-order differences)
             "stress/foundation", "stress/membrane",  # 61, 51
             "tests/test_cluster.py")  # 44
 
