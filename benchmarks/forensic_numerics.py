@@ -12,7 +12,6 @@ Measured 2026-12-22 (paper/errata.md, "Figures 6–7: which reading"): see the R
 
 from __future__ import annotations
 
-import json
 import statistics
 import sys
 import time
@@ -44,7 +43,7 @@ def study(cfg: dict):
 
 def main(argv=None) -> int:
     cfg, repeats = config_and_repeats(__doc__, argv, 3)
-    sides = {"configured": cfg, "second order": second_order(json.loads(json.dumps(cfg)))}
+    sides = {"configured": cfg, "second order": second_order(cfg)}
     times, out = {k: [] for k in sides}, {}
     for i in range(repeats):
         for name in list(sides)[:: 1 if i % 2 else -1]:
