@@ -28,12 +28,12 @@ import pandas as pd
 import yaml
 
 from model.core.theta_grid import theta_grid
-from model.foundation.contact_grid import ContactGrid
+from model.foundation.contact_grid import SHELL_LAYERS, ContactGrid
 from model.foundation.mode_responses import TruncatedModeSolver
 from model.foundation.modes import ModeSolver
 from model.foundation.reduction import load_sources
 from model.foundation.reference import untruncated_mode_solve
-from model.foundation.responses import contact_loads
+from model.foundation.responses import contact_loads, layer_rows
 from model.foundation.scene import Scene
 
 
@@ -68,12 +68,14 @@ def main(argv=None) -> int:
 
         def plain(shape=shape, grid=grid, sources=sources, c=c, s=s):
             ms = ModeSolver(scene, shape)
-            rhs, rows = contact_loads(ms, grid, sources)
+            rhs = contact_loads(ms, grid, sources)
+            rows = layer_rows(ms, grid.ix, range(shape[2] - SHELL_LAYERS, shape[2]))
             return untruncated_mode_solve(ms, c, s, rhs, rows), None
 
         def fast(shape=shape, grid=grid, sources=sources, c=c, s=s):
             ms = ModeSolver(scene, shape)
-            rhs, rows = contact_loads(ms, grid, sources)
+            rhs = contact_loads(ms, grid, sources)
+            rows = layer_rows(ms, grid.ix, range(shape[2] - SHELL_LAYERS, shape[2]))
             solver = TruncatedModeSolver(ms)
             return solver.solve(c, s, rhs, rows), solver
 

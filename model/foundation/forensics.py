@@ -24,8 +24,6 @@ from __future__ import annotations
 
 import functools
 import json
-import math
-from dataclasses import replace
 
 import numpy as np
 import pandas as pd
@@ -35,11 +33,9 @@ from model.core.theta_grid import theta_grid
 from model.foundation.contact import Solution, solve_scene
 from model.foundation.contact_grid import ContactGrid
 from model.foundation.grid import numerics_shape
-from model.foundation.mode_responses import TruncatedModeSolver
-from model.foundation.modes import ModeSolver
 from model.foundation.products import measures, numerics, scenes
 from model.foundation.reduction import load_sources
-from model.foundation.responses import contact_loads
+from model.foundation.responses import mirrored, mode_responses
 from model.foundation.scene import Numerics
 
 MEASURES = ("total_displacement", "total_shear", "total_stress")
@@ -48,23 +44,23 @@ PAPER_TREND = "increases"  # (iii), (iv), Figure 10: each grows with the thickne
 
 def surface_displacement(sol: Solution, num: Numerics) -> np.ndarray:
     """u^i at every node of r = a, shape (3, N_x, N_θ): the foundation's response to the load
-    y the shell passes to it, u(j) = Σ_m w_m Re(V[j, m] Σ_σ R_m[·, σ] (V⁻¹y_σ)_m)/Ē (as
-    `model.foundation.responses.synthesise`, at every x- and θ-node of r = a)."""
+    y the shell passes to it, u(j) = Σ_m w_m Re(V[j, m] Σ_σ S_m[·, σ] (V⁻¹y_σ)_m)/Ē (as
+    `model.foundation.responses.synthesise`, at every x- and θ-node of r = a, from the
+    responses the solve used: `Responses.surface`)."""
     scene = sol.scene
     shape = numerics_shape(scene, num)
-    n_x, n_theta, n_r = shape
+    n_x, n_theta, _ = shape
     theta = theta_grid(n_theta, num.theta_width)
-    unit = replace(scene, E_bar=1.0)
-    grid = ContactGrid(unit, shape, num.foundation_stretch, theta)
+    grid = ContactGrid(scene, shape, num.foundation_stretch, theta)
     sources = load_sources(grid.ix.size, num.x_symmetric)
-    ms = ModeSolver(unit, shape, num.foundation_stretch)
-    rhs, _ = contact_loads(ms, grid, sources)
+    R = mode_responses(scene, shape, num.foundation_stretch, num.theta_width, sources)
     comp, ix = np.meshgrid(np.arange(3), np.arange(n_x), indexing="ij")
-    rows = ((comp * n_x + ix) * n_r + n_r - 1).ravel()
+    ix, sign = mirrored(ix, comp, n_x, R.half)
+    S = R.surface[:, comp, ix] * sign[None, :, :, None]  # (m, 3, N_x, σ)
+    S = S.reshape(S.shape[0], 3 * n_x, len(sources))
     modes = theta.modes()
-    R = TruncatedModeSolver(ms).solve(*modes.stencil(2 * math.pi / n_theta), rhs, rows)
     y = sol.load.reshape(len(sources), grid.jt.size)  # y[σ, q]
-    amplitude = np.einsum("mrs,ms->mr", R, modes.V_inv[:, grid.jt] @ y.T)
+    amplitude = np.einsum("mrs,ms->mr", S, modes.V_inv[:, grid.jt] @ y.T)
     u = ((modes.V * modes.weights) @ amplitude).real / scene.E_bar  # (N_θ, 3 N_x)
     return u.T.reshape(3, n_x, n_theta)
 

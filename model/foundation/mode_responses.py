@@ -217,10 +217,7 @@ class TruncatedModeSolver:
         rhs = rhs.astype(float)
         rows = np.arange(n2) if rows is None else np.asarray(rows, dtype=np.int64).ravel()
         m = rhs.shape[1]
-        symmetric = False
-        if n_x % 2 == 1:
-            _, _, mirror, sign = self.modes.fold()
-            symmetric = bool(np.array_equal(rhs[mirror] * sign[:, None], rhs))
+        symmetric = self.modes.symmetric(rhs)
         self.folded = symmetric
         red = self._reduced(symmetric)
         g = red.restrict @ rhs

@@ -109,6 +109,14 @@ class ModeSolver:
             self._real_blocks = tuple(out)
         return self._real_blocks
 
+    def symmetric(self, rhs: np.ndarray) -> bool:
+        """Whether every column of ``rhs`` (real, (n2, m)) is symmetric under x → −x (u¹
+        odd), so that its response is (`fold`)."""
+        if self.shape[0] % 2 == 0:
+            return False
+        _, _, mirror, sign = self.fold()
+        return bool(np.array_equal(rhs[mirror] * sign[:, None], rhs))
+
     def fold(self):
         """(P, R) of the x → −x symmetric subspace: U = P U_h with U(c, −x, r) = p_c U(c, x, r),
         p = (−1, 1, 1) (u¹ odd), U_h the values at x ≤ 0 without u¹ at x = 0 (zero); R keeps the

@@ -11,14 +11,16 @@ response to the load in that mode alone (`mode_responses`, solved by
 (`synthesise`): one real matrix product over the θ-nodes j, q of ω. This holds for both
 θ-grids: on the uniform one V is the Fourier basis (the inverse real DFT), on the clustered
 one the eigenvectors of its spectral D₁. A₀ is linear in Ē at fixed ν̄ off its Dirichlet rows,
-so the responses are computed for Ē = 1 and scaled.
+so the responses are computed for Ē = 1 and scaled. Loads symmetric under x → −x (u¹ odd;
+`model.foundation.modes.ModeSolver.fold`) have symmetric responses: then R is kept and Z
+synthesised at the x-nodes x ≤ 0 only, and the rows at x > 0 are their mirror images.
 """
 
 from __future__ import annotations
 
 import functools
 import math
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -29,53 +31,91 @@ from model.foundation.modes import ModeSolver
 from model.foundation.scene import Scene
 
 
-def contact_loads(ms: ModeSolver, grid: ContactGrid, sources):
-    """(rhs, rows): the loads σ = ((c, i, w), ...) (weight w on component c at the i-th x-node
-    of ω̄) on r = a in the (component, x, r) ordering of ``ms``, and the rows of the top
-    `SHELL_LAYERS` r-layers at the x-nodes of ω̄."""
+@dataclass(frozen=True)
+class Responses:
+    """The responses for Ē = 1 (`mode_responses`) in every θ-mode m (complex), at the x-nodes
+    x ≤ 0 only if ``half`` (symmetric loads: the rest are mirror images, u¹ odd):
+
+    - ``contact``: R[m, c', i_l, k_l, σ] at component c', the i_l-th x-node of ω̄, r-layer k_l
+      of the top `SHELL_LAYERS`, to the load σ (`contact_loads`);
+    - ``surface``: S[m, c', i, σ] on r = a at the i-th x-node of the foundation.
+    """
+
+    contact: np.ndarray
+    surface: np.ndarray
+    half: bool
+
+
+def contact_loads(ms: ModeSolver, grid: ContactGrid, sources) -> np.ndarray:
+    """The loads σ = ((c, i, w), ...) (weight w on component c at the i-th x-node of ω̄) on
+    r = a, (n2, len(sources)) in the (component, x, r) ordering of ``ms``."""
     n_x, _, n_r = ms.shape
     rhs = np.zeros((3, n_x, n_r, len(sources)))
     for sigma, parts in enumerate(sources):
         for c, i, w in parts:
             rhs[c, grid.ix[i], n_r - 1, sigma] += w
-    c, i, k = np.meshgrid(np.arange(3), grid.ix, np.arange(n_r - SHELL_LAYERS, n_r),
-                          indexing="ij")  # fmt: skip
-    return rhs.reshape(ms.n2, len(sources)), ((c * n_x + i) * n_r + k).ravel()
+    return rhs.reshape(ms.n2, len(sources))
+
+
+def layer_rows(ms: ModeSolver, ix, layers) -> np.ndarray:
+    """The (component, x, r) rows of ``ms`` at the x-nodes ``ix`` and r-layers ``layers``."""
+    n_x, _, n_r = ms.shape
+    c, i, k = np.meshgrid(np.arange(3), ix, layers, indexing="ij")
+    return ((c * n_x + i) * n_r + k).ravel()
 
 
 def mode_responses(scene: Scene, shape: tuple, stretch: tuple, theta_width, sources: tuple):
-    """R[m, c', i_l, k_l, σ] (complex) for Ē = 1: the response in θ-mode m of
-    ``theta_grid(N_θ, theta_width)`` at component c', the i_l-th x-node of ω̄, r-layer k_l of
-    the top four, to the load σ (`contact_loads`). Cached per process: the scenes of a scan
-    that differ only in Ē share it."""
+    """The `Responses` for Ē = 1 on ``theta_grid(N_θ, theta_width)`` to the loads σ
+    (`contact_loads`). Cached per process: the scenes of a scan that differ only in Ē share
+    them, and so do a solve and the synthesis on all of r = a after it."""
     return _unit_responses(replace(scene, E_bar=1.0), shape, stretch, theta_width, sources)
 
 
 @functools.lru_cache(maxsize=16)
-def _unit_responses(unit: Scene, shape, stretch, theta_width, sources):
+def _unit_responses(unit: Scene, shape, stretch, theta_width, sources) -> Responses:
     ms = ModeSolver(unit, shape, stretch)
     theta = theta_grid(shape[1], theta_width)
     grid = ContactGrid(unit, shape, stretch, theta)
-    rhs, rows = contact_loads(ms, grid, sources)
+    n_x, _, n_r = shape
+    rhs = contact_loads(ms, grid, sources)
+    half = ms.symmetric(rhs)
+    ix = grid.ix[: grid.ix.size // 2 + 1] if half else grid.ix
+    x_all = np.arange(n_x // 2 + 1 if half else n_x)
+    contact = layer_rows(ms, ix, np.arange(n_r - SHELL_LAYERS, n_r))
+    surface = layer_rows(ms, x_all, [n_r - 1])
     c, s = theta.modes().stencil(2 * math.pi / shape[1])
-    R = TruncatedModeSolver(ms).solve(c, s, rhs, rows)
-    return R.reshape(R.shape[0], 3, grid.ix.size, SHELL_LAYERS, len(sources))
+    R = TruncatedModeSolver(ms).solve(c, s, rhs, np.concatenate([contact, surface]))
+    n_m, n_s = R.shape[0], len(sources)
+    return Responses(
+        contact=R[:, : contact.size].reshape(n_m, 3, ix.size, SHELL_LAYERS, n_s),
+        surface=R[:, contact.size :].reshape(n_m, 3, x_all.size, n_s), half=half,
+    )  # fmt: skip
 
 
-def synthesise(grid: ContactGrid, R: np.ndarray, used: tuple) -> np.ndarray:
+def mirrored(i, c, n: int, half: bool) -> tuple[np.ndarray, np.ndarray]:
+    """(index, sign) of the values of component ``c`` at x-node ``i`` of ``n`` in responses
+    kept at x ≤ 0 only (``half``): the mirror node for x > 0, sign −1 for u¹ there."""
+    i, c = np.asarray(i), np.asarray(c)
+    if not half:
+        return i, np.ones(i.shape)
+    right = i > n // 2
+    return np.where(right, n - 1 - i, i), np.where(right & (c == 0), -1.0, 1.0)
+
+
+def synthesise(grid: ContactGrid, R: Responses, used: tuple) -> np.ndarray:
     """Z[u, (σ, q)] = Σ_m w_m Re(V[j_u, m] V⁻¹[m, q] R_m[ρ_u, σ]) (module docstring) at the
     local unknowns ``used`` = (component, x-node of ω̄, θ-node of ω̄, r-layer) arrays, for the
     loads σ at every θ-node q of ω̄."""
     modes = grid.theta.modes()
     jt, nto = grid.jt, grid.jt.size
-    n_m, shape_rs = R.shape[0], R.shape[1:]  # (3, x-nodes, layers, sources)
+    n_m, shape_rs = R.contact.shape[0], R.contact.shape[1:]  # (3, x-nodes, layers, sources)
     W = (modes.V[jt] * modes.weights)[:, None, :] * modes.V_inv[:, jt].T[None, :, :]
     W = W.reshape(nto * nto, n_m)  # (j, q) × m
-    R = R.reshape(n_m, -1)
-    Y = (np.hstack([W.real, -W.imag]) @ np.vstack([R.real, R.imag]))
+    C = R.contact.reshape(n_m, -1)
+    Y = (np.hstack([W.real, -W.imag]) @ np.vstack([C.real, C.imag]))
     Y = Y.reshape(nto, nto, *shape_rs)
     c_l, i_l, j_l, k_l = used
+    i_l, sign = mirrored(i_l, c_l, grid.ix.size, R.half)
     n_s = shape_rs[-1]
-    return np.ascontiguousarray(
-        Y[j_l, :, c_l, i_l, k_l, :].transpose(0, 2, 1).reshape(c_l.size, n_s * nto)
-    )
+    Z = Y[j_l, :, c_l, i_l, k_l, :].transpose(0, 2, 1).reshape(c_l.size, n_s * nto)
+    return np.ascontiguousarray(Z * sign[:, None] if R.half else Z)
