@@ -36,12 +36,14 @@ import model.foundation.contact as contact
 import model.foundation.responses as responses
 from model.core.products import compute, write_csv
 from model.foundation.grid import numerics_shape
+from model.foundation.mode_responses import TruncatedModeSolver
 from model.foundation.products import numerics, scenes
 from model.foundation.reference import monolithic_solve
 
 
 def clear_caches():
     responses._unit_responses.cache_clear()
+    TruncatedModeSolver.clear_orderings()
     contact.solve_scene.cache_clear()
 
 

@@ -42,6 +42,7 @@ def timed(fn, repeats):
     times, result = [], None
     for _ in range(repeats):
         result = None  # free the previous result first
+        TruncatedModeSolver.clear_orderings()  # cold: the orderings chosen again
         start = time.perf_counter()
         result = fn()
         times.append(time.perf_counter() - start)

@@ -19,6 +19,8 @@ import pandas as pd
 import yaml
 
 from model.foundation.contact import ContactSolver
+from model.foundation.forensics import surface_displacement
+from model.foundation.mode_responses import TruncatedModeSolver
 from model.foundation.products import measures, numerics, scenes
 from model.foundation.responses import _unit_responses
 from model.membrane.products import answer, nu_F_on_grids, plan_from, scene_from
@@ -93,7 +95,10 @@ def main(argv=None) -> int:
 
     num = numerics(cfg)
     fig8 = [sc for _, sc in scenes(cfg, "figure8")[:3]]
-    clear = _unit_responses.cache_clear
+
+    def clear():  # cold: the θ-mode responses and their orderings
+        _unit_responses.cache_clear()
+        TruncatedModeSolver.clear_orderings()
 
     def scan8():
         for sc in fig8:
@@ -129,6 +134,36 @@ def main(argv=None) -> int:
         "the x -> -x symmetric loads only (x_symmetric)",
         median_time(lambda: ContactSolver(sc9, num).solve(), r, clear),
         median_time(lambda: ContactSolver(sc9, num.but(x_symmetric=False)).solve(), r, clear))
+    fig9 = [sc for _, sc in scenes(cfg, "figure9")[:3]]
+
+    def scan9(keep):
+        def run():
+            for sc in fig9:
+                if not keep:
+                    TruncatedModeSolver.clear_orderings()
+                ContactSolver(sc, num).solve()
+
+        return run
+
+    row(f"Figures 9, 10 ({len(fig9)} values of a0)", "the fill-reducing order of each "
+        "truncation depth chosen per scene (three trial factorizations)",
+        "chosen once per sparsity pattern, kept for the scan", median_time(scan9(True), r, clear),
+        median_time(scan9(False), r, clear))  # fmt: skip
+
+    def forensic(shared):
+        def run():
+            for sc in fig9:
+                sol = ContactSolver(sc, num).solve()
+                if not shared:
+                    _unit_responses.cache_clear()
+                surface_displacement(sol, num)
+
+        return run
+
+    row(f"forensic whole-surface reading ({len(fig9)} values of a0)",
+        "the mode responses solved again for the rows of all of r = a",
+        "the solve's own mode solve, which keeps those rows too",
+        median_time(forensic(True), r, clear), median_time(forensic(False), r, clear))
     bonded = dataclasses.replace(sc9, nu_F=1e4, tau_max=sc9.tau0)
     solver = ContactSolver(bonded, num)
     sol = solver.solve()

@@ -155,11 +155,13 @@ def membrane(cfg: dict) -> pd.DataFrame:
 
 
 def cold_solve(scene, num):
-    """One foundation solve from cold caches (the θ-mode responses included)."""
+    """One foundation solve from cold caches (the θ-mode responses and their orderings)."""
     from model.foundation.contact import ContactSolver
+    from model.foundation.mode_responses import TruncatedModeSolver
     from model.foundation.responses import _unit_responses
 
     _unit_responses.cache_clear()
+    TruncatedModeSolver.clear_orderings()
     return ContactSolver(scene, num).solve()
 
 

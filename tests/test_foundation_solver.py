@@ -173,6 +173,31 @@ def test_truncated_modes_equal_the_untruncated_solve(nu_bar, symmetric):
         assert rel < 1e-12, f"truncated and untruncated mode solves differ by {rel:.3g}"
 
 
+def test_orderings_kept_from_another_scene_give_the_same_solves():
+    """The fill-reducing orderings `TruncatedModeSolver` keeps per sparsity pattern: a scene
+    solved after another (a₀ differs; the truncation depths they share have one pattern)
+    reuses its choices and gets the same responses, bit for bit, as from a cold start;
+    clearing them makes the choices again."""
+    theta = UniformThetaGrid(TRUNCATED[1])
+    c, s = theta.modes().stencil(2 * np.pi / TRUNCATED[1])
+
+    def responses(a0):
+        ms = ModeSolver(Scene(**{**PAPER, "a0": a0}), TRUNCATED)
+        rhs, rows = contact_loads(ms, Scene(**PAPER), True, theta)
+        return TruncatedModeSolver(ms).solve(c, s, rhs, rows)
+
+    TruncatedModeSolver.clear_orderings()
+    cold = responses(0.25)
+    own = set(TruncatedModeSolver._orderings)
+    TruncatedModeSolver.clear_orderings()
+    responses(0.3)
+    shared = own & set(TruncatedModeSolver._orderings)
+    assert len(shared) >= 2, f"{len(shared)} truncation depths shared: nothing to reuse"
+    assert np.array_equal(responses(0.25), cold)
+    TruncatedModeSolver.clear_orderings()
+    assert not TruncatedModeSolver._orderings
+
+
 @pytest.mark.parametrize("nu_bar", [0.0, 0.3])
 def test_truncated_modes_of_loads_everywhere(nu_bar):
     """Loads on every row (Dirichlet rows included; nothing truncated), symmetric or not."""

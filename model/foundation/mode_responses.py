@@ -11,6 +11,7 @@ equals the untruncated solve to round-off (tested).
 
 from __future__ import annotations
 
+import hashlib
 import math
 from dataclasses import dataclass, field
 
@@ -81,6 +82,8 @@ class TruncatedModeSolver:
     PIVOT = 0.0  # SuperLU diag_pivot_thresh: diagonal pivots (symmetric orderings), unless 0
     ORDERINGS = ("nested dissection", "x-major", "MMD_AT_PLUS_A")
 
+    _orderings: dict = {}  # the choice of `_truncated` per sparsity pattern, for every solver
+
     def __init__(self, modes: ModeSolver):
         self.modes = modes
         self._reduced_cache = {}
@@ -138,13 +141,22 @@ class TruncatedModeSolver:
         without the trivial rows if ``drop`` (their unknowns are zero), in a fill-reducing
         order fixed per depth at its first mode (c, s): of ``ORDERINGS`` (nested dissection of
         the (x, r) nodes; x-major, then r, then component: banded; SuperLU's minimum degree on
-        A + Aᵀ), the one with the least fill. LU: T's factorization at (c, s) if just made
-        (else None)."""
+        A + Aᵀ), the one with the least fill. With diagonal pivots the fill depends on the
+        sparsity pattern alone, so the choice is kept per pattern for every later solver (the
+        scenes of a scan on one grid; `clear_orderings`). LU: T's factorization at (c, s) if
+        just made (else None)."""
         if (d, drop) in red.depths:
             return red.depths[(d, drop)], None
         sel = np.flatnonzero((red.layer < d) & ~(red.trivial & drop))
         sub = red.labels[sel][:, sel]
         layer, ix, comp = red.layer[sel], red.ix[sel], red.comp[sel]
+        key = hashlib.sha256(b"".join(np.ascontiguousarray(a).tobytes() for a in (
+            sub.indptr, sub.indices, layer, ix, comp))).hexdigest()  # fmt: skip
+        if key in self._orderings:
+            ordering, perm = self._orderings[key]
+            T = self._truncated_in(red, sel, sub, perm, ordering, d)
+            red.depths[(d, drop)] = T
+            return T, None
         best = None
         for ordering in self.ORDERINGS:
             if ordering in ("nested dissection", "x-major"):
@@ -165,8 +177,14 @@ class TruncatedModeSolver:
         _, ordering, perm, T, lu = best
         if T is None:
             T = self._truncated_in(red, sel, sub, perm, ordering, d)
+        self._orderings[key] = (ordering, perm)
         red.depths[(d, drop)] = T
         return T, lu
+
+    @classmethod
+    def clear_orderings(cls):
+        """Forget the orderings chosen (a cold solve, as a benchmark times it)."""
+        cls._orderings.clear()
 
     @staticmethod
     def _truncated_in(red, sel, sub, perm, ordering, d) -> _Truncated:
