@@ -45,7 +45,11 @@
 #   own grid of $\bar\omega$ (one-sided at $\partial\omega$);
 # * the foundation's coefficients do not depend on $\theta$, so the eigenvectors of the
 #   $\theta$-derivative (Fourier modes on the uniform grid) split it into independent $(x,r)$
-#   problems, one real sparse LU per mode; the foundation's response on $\omega$ (a
+#   problems, one real sparse LU per mode (its fill-reducing order chosen once per sparsity
+#   pattern and kept for the other scenes of a scan on the same grid); loads symmetric under
+#   $x \to -x$ are solved, kept and synthesised on $x \le 0$ only, the rest mirrored, and
+#   the same mode solve keeps the rows of all of $r = a$ that the forensic whole-surface
+#   reading needs; the foundation's response on $\omega$ (a
 #   Neumann-to-Dirichlet map) is computed once per scene from $3n_{x,\omega}$ loads (high
 #   modes solved only in the top layers they reach, checked a posteriori), synthesised on
 #   $\bar\omega$ from the modes, and reused by every iteration — the reduced problem gives
