@@ -110,6 +110,7 @@ class ReducedProblem:
         """(row indices, residual, Jacobian over the local unknowns) of ``case``'s rows at the
         ω̄ nodes where ``mask`` holds."""
         op = self.ops[case]
+        jets = op.jets(U_loc)  # shared by every row kind
         idx, R, J = [], [], []
         for pos, keys in self.layout:
             keys = keys[case]
@@ -119,9 +120,9 @@ class ReducedProblem:
             nodes = self.grid.surface[pos]
             for slot, key in enumerate(keys):
                 idx.append(slot * self.n + pos)
-                R.append(np.broadcast_to(op.residual(key, U_loc, nodes), pos.shape))
+                R.append(np.broadcast_to(op.residual(key, U_loc, nodes, jets=jets), pos.shape))
                 if jacobian:
-                    J.append(op.jacobian(key, U_loc, nodes))
+                    J.append(op.jacobian(key, U_loc, nodes, jets=jets))
         J = sps.vstack(J, format="csr") if jacobian else None
         return np.concatenate(idx), np.concatenate(R), J
 
