@@ -134,6 +134,21 @@ def main(argv=None) -> int:
         "the x -> -x symmetric loads only (x_symmetric)",
         median_time(lambda: ContactSolver(sc9, num).solve(), r, clear),
         median_time(lambda: ContactSolver(sc9, num.but(x_symmetric=False)).solve(), r, clear))
+    swept = cfg["stress"]["foundation"]["sweeps"]["nu_F"][2:5]
+    nu_F = [dataclasses.replace(sc9, nu_F=v) for v in swept]
+
+    def sweep(shared):
+        def run():
+            for sc in nu_F:
+                if not shared:
+                    clear()
+                ContactSolver(sc, num).solve()
+
+        return run
+
+    row(f"foundation stress suite ({len(nu_F)} values of nu_F)", "the mode responses per scene",
+        "one response per foundation (nu_bar, a0, a, L, ell), whatever the shell's parameters",
+        median_time(sweep(True), r, clear), median_time(sweep(False), r, clear))
     fig9 = [sc for _, sc in scenes(cfg, "figure9")[:3]]
 
     def scan9(keep):

@@ -19,12 +19,19 @@ import model.foundation.contact as contact
 from model.core.errors import ParameterError
 from model.core.products import compute
 from model.core.theta_grid import SpectralThetaGrid, UniformThetaGrid
-from model.foundation.assembly import foundation_system, linear_matrix
+from model.foundation import responses
+from model.foundation.assembly import (
+    foundation_module,
+    foundation_system,
+    linear_matrix,
+    module_params,
+)
 from model.foundation.contact_grid import ContactGrid
 from model.foundation.grid import foundation_grid, grid_shape
 from model.foundation.mode_responses import TruncatedModeSolver
 from model.foundation.modes import ModeSolver
 from model.foundation.products import base_scene
+from model.foundation.reduction import load_sources
 from model.foundation.reference import theta_matrix, untruncated_mode_solve
 from model.foundation.scene import Scene
 
@@ -171,6 +178,40 @@ def test_truncated_modes_equal_the_untruncated_solve(nu_bar, symmetric):
         assert U.shape == ref.shape == (c.size, rows_.size, rhs.shape[1])
         rel = np.abs(U - ref).max() / np.abs(ref).max()
         assert rel < 1e-12, f"truncated and untruncated mode solves differ by {rel:.3g}"
+
+
+def test_the_foundation_reads_only_its_own_fields():
+    """`model.foundation.responses` caches the mode responses by ``FOUNDATION_FIELDS`` (at
+    Ē = 1): every other field of a scene (the shell's) leaves A₀'s parameters, the grid and the
+    contact region's nodes unchanged; a scene differing in ν_F and τ_max gets the cached
+    responses, which equal its own cold solve."""
+    base = Scene(**PAPER)
+    shape = (9, 16, 6)
+    theta = UniformThetaGrid(shape[1])
+
+    def seen(scene):
+        unit = dataclasses.replace(scene, E_bar=1.0)
+        grid = ContactGrid(unit, shape, (1.0, 2.0), theta)
+        nodes = [c.tolist() for c in foundation_grid(unit, shape, stretch=(1.0, 2.0)).coords]
+        local = [c.tolist() for c in grid.local.coords]
+        return module_params(foundation_module(), unit), nodes, grid.ix.tolist(), local
+
+    others = [f.name for f in dataclasses.fields(Scene)
+              if f.name not in (*responses.FOUNDATION_FIELDS, "E_bar")]  # fmt: skip
+    assert others, "every field is the foundation's"
+    for name in others:
+        value = getattr(base, name)
+        changed = dataclasses.replace(base, **{name: value * 1.25 if value else 0.1})
+        assert seen(changed) == seen(base), f"the foundation reads the shell's {name}"
+    sources = load_sources(ContactGrid(base, shape, (1.0, 1.0), theta).ix.size, True)
+    other = dataclasses.replace(base, nu_F=0.3, tau_max=3.0, E_bar=7.0)
+    responses._unit_responses.cache_clear()
+    first = responses.mode_responses(base, shape, (1.0, 1.0), None, sources)
+    assert responses.mode_responses(other, shape, (1.0, 1.0), None, sources) is first
+    responses._unit_responses.cache_clear()
+    cold = responses.mode_responses(other, shape, (1.0, 1.0), None, sources)
+    assert np.array_equal(cold.contact, first.contact)
+    assert np.array_equal(cold.surface, first.surface)
 
 
 def test_orderings_kept_from_another_scene_give_the_same_solves():

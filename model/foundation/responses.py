@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -64,15 +64,31 @@ def layer_rows(ms: ModeSolver, ix, layers) -> np.ndarray:
     return ((c * n_x + i) * n_r + k).ravel()
 
 
+FOUNDATION_FIELDS = ("nu_bar", "a0", "a", "L", "ell")  # all that A₀ at Ē = 1 and the grid read
+
+
+@dataclass(frozen=True)
+class _Foundation:
+    """A scene as the foundation sees it at Ē = 1: equal, and hashed, by its
+    `FOUNDATION_FIELDS` alone (the shell's parameters enter neither A₀ nor the grid; tested)."""
+
+    key: tuple
+    unit: Scene = field(compare=False)
+
+
 def mode_responses(scene: Scene, shape: tuple, stretch: tuple, theta_width, sources: tuple):
     """The `Responses` for Ē = 1 on ``theta_grid(N_θ, theta_width)`` to the loads σ
-    (`contact_loads`). Cached per process: the scenes of a scan that differ only in Ē share
-    them, and so do a solve and the synthesis on all of r = a after it."""
-    return _unit_responses(replace(scene, E_bar=1.0), shape, stretch, theta_width, sources)
+    (`contact_loads`). Cached per process by the foundation's own parameters: the scenes of
+    a scan in Ē or in a shell parameter (ν_F, τ_max, h, ...) share them, and so do a solve
+    and the synthesis on all of r = a after it."""
+    foundation = _Foundation(tuple(getattr(scene, f) for f in FOUNDATION_FIELDS),
+                             replace(scene, E_bar=1.0))  # fmt: skip
+    return _unit_responses(foundation, shape, stretch, theta_width, sources)
 
 
 @functools.lru_cache(maxsize=16)
-def _unit_responses(unit: Scene, shape, stretch, theta_width, sources) -> Responses:
+def _unit_responses(foundation: _Foundation, shape, stretch, theta_width, sources) -> Responses:
+    unit = foundation.unit
     ms = ModeSolver(unit, shape, stretch)
     theta = theta_grid(shape[1], theta_width)
     grid = ContactGrid(unit, shape, stretch, theta)
