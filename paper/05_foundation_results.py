@@ -45,16 +45,18 @@
 #   own grid of $\bar\omega$ (one-sided at $\partial\omega$);
 # * the foundation's coefficients do not depend on $\theta$, so the eigenvectors of the
 #   $\theta$-derivative (Fourier modes on the uniform grid) split it into independent $(x,r)$
-#   problems, one real sparse LU per mode (its fill-reducing order chosen once per sparsity
-#   pattern and kept for the other scenes of a scan on the same grid); loads symmetric under
-#   $x \to -x$ are solved, kept and synthesised on $x \le 0$ only, the rest mirrored, and
-#   the same mode solve keeps the rows of all of $r = a$ that the forensic whole-surface
-#   reading needs; the foundation's response on $\omega$ (a
-#   Neumann-to-Dirichlet map) is computed once per scene from $3n_{x,\omega}$ loads (high
-#   modes solved only in the top layers they reach, checked a posteriori), synthesised on
-#   $\bar\omega$ from the modes, and reused by every iteration — the reduced problem gives
-#   the monolithic sparse solution to round-off on both $\theta$-grids
-#   (`tests/test_contact.py`);
+#   problems, one real sparse LU per mode; the foundation's response on $\omega$ (a
+#   Neumann-to-Dirichlet map) is computed from $3n_{x,\omega}$ loads (high modes solved only
+#   in the top layers they reach, checked a posteriori), synthesised on $\bar\omega$ from
+#   the modes, and reused by every iteration — the reduced problem gives the monolithic
+#   sparse solution to round-off on both $\theta$-grids (`tests/test_contact.py`);
+# * work shared rather than repeated: the responses are computed for $\bar E = 1$ once per
+#   foundation and grid, and shared by every scene that differs only in $\bar E$ or in the
+#   shell's parameters; loads symmetric under $x \to -x$ are solved, kept and synthesised on
+#   $x \le 0$ only, the rest mirrored; each mode solve's fill-reducing order is chosen once per
+#   sparsity pattern and kept for the other scenes on the same grid; the same mode solve keeps
+#   the rows of all of $r = a$ that the forensic whole-surface reading needs (the README's
+#   "What each scene skips" measures each);
 # * the friction free boundary by a semismooth Newton (primal–dual active-set) iteration: a
 #   node is limiting while its multiplier $\lambda = h\,\mathrm{Norm}/(2\nu_F) \ge 0$, bonded
 #   while $g \le 0$; it stops when the map is unchanged after a converged Newton step (the
