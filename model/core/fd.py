@@ -217,9 +217,15 @@ class Grid:
         edge, three a corner); ``"interior"``: neither end node; ``(lo, hi)``: lo ≤ x ≤ hi
         (to 1e-9 h); a callable: a boolean function of that coordinate. E.g. the nodes of
         r = a over a contact rectangle: ``grid.where(x3="max", x1=(x0, x1), x2=(t0, t1))``.
+        Cached per grid and conditions (every solve on a grid asks for the same node sets), so
+        the array returned is read-only.
         """
+        return self._where(tuple(sorted(conditions.items())))
+
+    @functools.lru_cache(maxsize=256)  # noqa: B019 (the grid is frozen and hashable)
+    def _where(self, conditions: tuple) -> np.ndarray:
         mask = np.ones(self.shape, dtype=bool)
-        for name, cond in conditions.items():
+        for name, cond in conditions:
             axis = self._axis(name)
             n, x, h = self.shape[axis], self.axes[axis], self.h[axis]
             if isinstance(cond, str):
@@ -238,7 +244,9 @@ class Grid:
             shape = [1] * self.ndim
             shape[axis] = n
             mask &= sel.reshape(shape)
-        return np.flatnonzero(mask.ravel())
+        nodes = np.flatnonzero(mask.ravel())
+        nodes.setflags(write=False)
+        return nodes
 
     def interior(self) -> np.ndarray:
         """Nodes not on any boundary of a non-periodic direction."""

@@ -46,7 +46,9 @@ class DiscreteOperator:
             raise ValueError(f"{module.NAME}: missing parameter values {missing}")
         self.module = module
         self.grid = grid
-        self.params = dict(params)
+        self.params = dict(params)  # fixed: a call's ``params`` override them
+        self._fields = {name: self._field(name, v) for name, v in self.params.items()
+                        if np.ndim(v) != 0}  # fmt: skip
         self.n_unknowns = len(module.UNKNOWNS)
         self.size = self.n_unknowns * grid.size
         self._jet_of = {name: (k, tuple(index)) for name, (k, index) in module.JET_INDEX.items()}
@@ -83,17 +85,28 @@ class DiscreteOperator:
         x = [c[nodes] for c in self.grid.coords]
         return getattr(self.module, f"{key}_{kind}")(*x, jet, p)
 
+    def _field(self, name, v) -> np.ndarray:
+        """A parameter given per node, checked to be an array over the grid nodes."""
+        if np.ndim(v) == 1 and np.shape(v) == (self.grid.size,):
+            return np.asarray(v)
+        raise ValueError(
+            f"parameter {name} has shape {np.shape(v)}; expected a scalar or an "
+            f"array over the {self.grid.size} grid nodes"
+        )
+
     def _params(self, params, nodes):
+        """The parameter values at ``nodes``: the operator's (per-node arrays checked once, at
+        construction), with ``params`` overriding them."""
         p = dict(self.params)
-        p.update(params or {})
-        for name, v in p.items():
-            if np.ndim(v) == 1 and np.shape(v) == (self.grid.size,):
-                p[name] = np.asarray(v)[nodes]
-            elif np.ndim(v) != 0:
-                raise ValueError(
-                    f"parameter {name} has shape {np.shape(v)}; expected a scalar or an "
-                    f"array over the {self.grid.size} grid nodes"
-                )
+        fields = dict(self._fields)
+        for name, v in (params or {}).items():
+            p[name] = v
+            if np.ndim(v) != 0:
+                fields[name] = self._field(name, v)
+            else:
+                fields.pop(name, None)
+        for name, v in fields.items():
+            p[name] = v[nodes]
         return p
 
     def residual(self, key: str, U, nodes, params=None, jets=None) -> np.ndarray:
