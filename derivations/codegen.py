@@ -136,7 +136,7 @@ def generate_module(eqs: EquationSet, source: str) -> str:
         "",
         "",
         "def _shape(*arrays):",
-        "    return numpy.broadcast_shapes(*(numpy.shape(a) for a in arrays))",
+        "    return numpy.broadcast(*arrays).shape",
         "",
         "",
         "def _full(value, shape):",

@@ -9,7 +9,7 @@ import numpy
 NAME = 'belt'
 SOURCE = 'derivations.belt.closed_forms()'
 INPUT_SHA256 = '4f2c6e7662e23f09165096172852bebd75ff331d2a1ac2916073e70863c2f318'
-CODEGEN_SHA256 = '095ffe70d632d663c778198ae4e665b748a5a7c7174a45b253de095bcbeb1769'
+CODEGEN_SHA256 = '03a3b3be6792a49cff1d028b622fd571d6b5d79a1600750b5ce7612134e52717'
 
 
 def tension(x2, nu_F, tau0, r0, rho, g, V):

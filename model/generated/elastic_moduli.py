@@ -9,7 +9,7 @@ import numpy
 NAME = 'elastic_moduli'
 SOURCE = 'derivations.elasticity.moduli()'
 INPUT_SHA256 = '9dba51a4021cecb2adf7df6a890a3e7c2c1093fd381443da2f868dac57b45ceb'
-CODEGEN_SHA256 = '095ffe70d632d663c778198ae4e665b748a5a7c7174a45b253de095bcbeb1769'
+CODEGEN_SHA256 = '03a3b3be6792a49cff1d028b622fd571d6b5d79a1600750b5ce7612134e52717'
 
 
 def lame(E, nu):

@@ -9,7 +9,7 @@ import numpy
 NAME = 'foundation'
 SOURCE = 'derivations.foundation.foundation_equations()'
 INPUT_SHA256 = 'cf6cce3b2bc8bfe8d626bb5918932921a1253c25421eff5fa36021692fb0e2f8'
-CODEGEN_SHA256 = '095ffe70d632d663c778198ae4e665b748a5a7c7174a45b253de095bcbeb1769'
+CODEGEN_SHA256 = '03a3b3be6792a49cff1d028b622fd571d6b5d79a1600750b5ce7612134e52717'
 COORDS = ('x1', 'x2', 'x3')
 UNKNOWNS = ('u1', 'u2', 'u3')
 PARAMS = ('lam_bar', 'mu_bar')
@@ -70,7 +70,7 @@ DEPENDS = {
 
 
 def _shape(*arrays):
-    return numpy.broadcast_shapes(*(numpy.shape(a) for a in arrays))
+    return numpy.broadcast(*arrays).shape
 
 
 def _full(value, shape):

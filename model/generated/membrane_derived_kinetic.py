@@ -9,7 +9,7 @@ import numpy
 NAME = 'membrane_derived_kinetic'
 SOURCE = "derivations.membrane_kinetic.kinetic_equations('derived')"
 INPUT_SHA256 = 'bc2f0d9af5ad00482e95c6d8fae8d5f42bee7a9e3f160b668166664a5efd22fa'
-CODEGEN_SHA256 = '095ffe70d632d663c778198ae4e665b748a5a7c7174a45b253de095bcbeb1769'
+CODEGEN_SHA256 = '03a3b3be6792a49cff1d028b622fd571d6b5d79a1600750b5ce7612134e52717'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('Lambda', 'V', 'c', 'g', 'l', 'mu', 'nu_F', 'r0', 'rho', 'tau0', 'tau_max')
@@ -63,7 +63,7 @@ DEPENDS = {
 
 
 def _shape(*arrays):
-    return numpy.broadcast_shapes(*(numpy.shape(a) for a in arrays))
+    return numpy.broadcast(*arrays).shape
 
 
 def _full(value, shape):

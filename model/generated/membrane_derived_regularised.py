@@ -11,7 +11,7 @@ import numpy
 NAME = 'membrane_derived_regularised'
 SOURCE = "derivations.membrane.membrane_equations('derived', regularised=True)"
 INPUT_SHA256 = 'e3b196acfa10d86d006a788622acdb748ee1e724f232e7d0c3531ab776087e5d'
-CODEGEN_SHA256 = '095ffe70d632d663c778198ae4e665b748a5a7c7174a45b253de095bcbeb1769'
+CODEGEN_SHA256 = '03a3b3be6792a49cff1d028b622fd571d6b5d79a1600750b5ce7612134e52717'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('Lambda', 'V', 'c', 'eps', 'g', 'l', 'mu', 'nu_F', 'r0', 'rho', 'tau0', 'tau_max')
@@ -65,7 +65,7 @@ DEPENDS = {
 
 
 def _shape(*arrays):
-    return numpy.broadcast_shapes(*(numpy.shape(a) for a in arrays))
+    return numpy.broadcast(*arrays).shape
 
 
 def _full(value, shape):

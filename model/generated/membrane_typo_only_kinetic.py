@@ -9,7 +9,7 @@ import numpy
 NAME = 'membrane_typo_only_kinetic'
 SOURCE = "derivations.membrane_kinetic.kinetic_equations('typo_only')"
 INPUT_SHA256 = 'a4e5db45a6460b2c2def30bead081bea16e0a352ec74c761a44785f76aaae71b'
-CODEGEN_SHA256 = '095ffe70d632d663c778198ae4e665b748a5a7c7174a45b253de095bcbeb1769'
+CODEGEN_SHA256 = '03a3b3be6792a49cff1d028b622fd571d6b5d79a1600750b5ce7612134e52717'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('Lambda', 'V', 'c', 'g', 'l', 'mu', 'nu_F', 'r0', 'rho', 'tau0', 'tau_max')
@@ -63,7 +63,7 @@ DEPENDS = {
 
 
 def _shape(*arrays):
-    return numpy.broadcast_shapes(*(numpy.shape(a) for a in arrays))
+    return numpy.broadcast(*arrays).shape
 
 
 def _full(value, shape):

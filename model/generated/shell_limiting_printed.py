@@ -9,7 +9,7 @@ import numpy
 NAME = 'shell_limiting_printed'
 SOURCE = "derivations.shell.shell_equations('limiting', 'printed')"
 INPUT_SHA256 = '72efd4f633712ab317f18ddd4118e4a09a958d5d63ca6c1a6ab822618af3724e'
-CODEGEN_SHA256 = '095ffe70d632d663c778198ae4e665b748a5a7c7174a45b253de095bcbeb1769'
+CODEGEN_SHA256 = '03a3b3be6792a49cff1d028b622fd571d6b5d79a1600750b5ce7612134e52717'
 COORDS = ('x1', 'x2', 'x3')
 UNKNOWNS = ('u1', 'u2', 'u3')
 PARAMS = ('Lambda', 'a', 'h', 'lam_bar', 'mu', 'mu_bar', 'nu_F', 'tau0', 'tau_max')
@@ -70,7 +70,7 @@ DEPENDS = {
 
 
 def _shape(*arrays):
-    return numpy.broadcast_shapes(*(numpy.shape(a) for a in arrays))
+    return numpy.broadcast(*arrays).shape
 
 
 def _full(value, shape):

@@ -9,7 +9,7 @@ import numpy
 NAME = 'stencils'
 SOURCE = 'derivations.stencils.stencils()'
 INPUT_SHA256 = 'f29b41404c4b76761d6b82c5ae05f60ab7a2e9182a20603b469075dfcc19645f'
-CODEGEN_SHA256 = '095ffe70d632d663c778198ae4e665b748a5a7c7174a45b253de095bcbeb1769'
+CODEGEN_SHA256 = '03a3b3be6792a49cff1d028b622fd571d6b5d79a1600750b5ce7612134e52717'
 
 
 def d1_p2_central(h):

@@ -9,7 +9,7 @@ import numpy
 NAME = 'verify_friction'
 SOURCE = 'derivations.generate.verify_friction()'
 INPUT_SHA256 = '779f151915f3b895ae5b95b6d936561c13670769a5d5a9acac65135b44f086c2'
-CODEGEN_SHA256 = '095ffe70d632d663c778198ae4e665b748a5a7c7174a45b253de095bcbeb1769'
+CODEGEN_SHA256 = '03a3b3be6792a49cff1d028b622fd571d6b5d79a1600750b5ce7612134e52717'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1', 'u2')
 PARAMS = ('mu', 'nu_F')
@@ -54,7 +54,7 @@ DEPENDS = {
 
 
 def _shape(*arrays):
-    return numpy.broadcast_shapes(*(numpy.shape(a) for a in arrays))
+    return numpy.broadcast(*arrays).shape
 
 
 def _full(value, shape):

@@ -9,7 +9,7 @@ import numpy
 NAME = 'verify_laplace_cylinder'
 SOURCE = 'derivations.generate.verify_laplace_cylinder()'
 INPUT_SHA256 = '0d8ffcaba108f73651a480b75a1f475b200403e9cfec8647ea1477d4587b65e7'
-CODEGEN_SHA256 = '095ffe70d632d663c778198ae4e665b748a5a7c7174a45b253de095bcbeb1769'
+CODEGEN_SHA256 = '03a3b3be6792a49cff1d028b622fd571d6b5d79a1600750b5ce7612134e52717'
 COORDS = ('x1', 'x2', 'x3')
 UNKNOWNS = ('u1',)
 PARAMS = ('k',)
@@ -46,7 +46,7 @@ DEPENDS = {
 
 
 def _shape(*arrays):
-    return numpy.broadcast_shapes(*(numpy.shape(a) for a in arrays))
+    return numpy.broadcast(*arrays).shape
 
 
 def _full(value, shape):

@@ -9,7 +9,7 @@ import numpy
 NAME = 'verify_laplace_sphere'
 SOURCE = 'derivations.generate.verify_laplace_sphere()'
 INPUT_SHA256 = 'df34efd07fdb8fe7caac9e5e2bc3db113f17324498c6f64ead4c3b3b0b823fbc'
-CODEGEN_SHA256 = '095ffe70d632d663c778198ae4e665b748a5a7c7174a45b253de095bcbeb1769'
+CODEGEN_SHA256 = '03a3b3be6792a49cff1d028b622fd571d6b5d79a1600750b5ce7612134e52717'
 COORDS = ('x1', 'x2')
 UNKNOWNS = ('u1',)
 PARAMS = ('R', 'alpha', 'k')
@@ -38,7 +38,7 @@ DEPENDS = {
 
 
 def _shape(*arrays):
-    return numpy.broadcast_shapes(*(numpy.shape(a) for a in arrays))
+    return numpy.broadcast(*arrays).shape
 
 
 def _full(value, shape):
