@@ -20,29 +20,29 @@ default-resources:
   mem_mb: 1000
 set-resources:
   chart: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
-  chart_chunk: {runtime: 5, mem_mb: 600}  # measured: 12 jobs, longest 3.9 s, max_rss 216 MB
-  chart_error: {runtime: 5, mem_mb: 600}  # measured: 1 jobs, longest 3.7 s, max_rss 237 MB
-  chart_figure: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 6.0 s, max_rss 197 MB
-  chart_merge: {runtime: 5, mem_mb: 500}  # measured: 2 jobs, longest 1.7 s, max_rss 133 MB
+  chart_chunk: {runtime: 5, mem_mb: 600}  # measured: 12 jobs, longest 3.1 s, max_rss 212 MB
+  chart_error: {runtime: 5, mem_mb: 600}  # measured: 1 jobs, longest 2.9 s, max_rss 228 MB
+  chart_figure: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 4.3 s, max_rss 199 MB
+  chart_merge: {runtime: 5, mem_mb: 500}  # measured: 2 jobs, longest 1.2 s, max_rss 134 MB
   codegen: {runtime: 10, mem_mb: 2000}  # not measured: the profile's value kept
   docs: {runtime: 10, mem_mb: 2000}  # not measured: the profile's value kept
-  experiment_data: {runtime: 5, mem_mb: 500}  # measured: 3 jobs, longest 1.5 s, max_rss 115 MB
-  figure: {runtime: 5, mem_mb: 600}  # measured: 23 jobs, longest 11.3 s, max_rss 233 MB
+  experiment_data: {runtime: 5, mem_mb: 500}  # measured: 3 jobs, longest 1.1 s, max_rss 130 MB
+  figure: {runtime: 5, mem_mb: 600}  # measured: 23 jobs, longest 10.7 s, max_rss 233 MB
   forensics: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
-  forensics_data: {runtime: 6, mem_mb: 1400}  # measured: 2 jobs, longest 111.5 s, max_rss 522 MB
-  foundation_data: {runtime: 5, mem_mb: 1300}  # measured: 1 jobs, longest 21.3 s, max_rss 489 MB
-  foundation_data_a0: {runtime: 5, mem_mb: 1100}  # measured: 1 jobs, longest 37.9 s, max_rss 424 MB
-  foundation_grid_study: {runtime: 11, mem_mb: 3200}  # measured: 1 jobs, longest 206.0 s, max_rss 1275 MB
-  job_config: {runtime: 5, mem_mb: 500}  # measured: 33 jobs, longest 0.3 s, max_rss 8 MB
-  membrane_curvature_data: {runtime: 5, mem_mb: 600}  # measured: 1 jobs, longest 9.2 s, max_rss 215 MB
-  membrane_curvature_data_law8: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 12.8 s, max_rss 147 MB
-  membrane_curvature_data_printed: {runtime: 5, mem_mb: 600}  # measured: 1 jobs, longest 9.2 s, max_rss 226 MB
-  membrane_data: {runtime: 5, mem_mb: 800}  # measured: 10 jobs, longest 8.7 s, max_rss 318 MB
-  notebook: {runtime: 5, mem_mb: 1600}  # measured: 5 jobs, longest 17.5 s, max_rss 622 MB
+  forensics_data: {runtime: 5, mem_mb: 1700}  # measured: 2 jobs, longest 87.0 s, max_rss 657 MB
+  foundation_data: {runtime: 5, mem_mb: 1200}  # measured: 1 jobs, longest 19.6 s, max_rss 460 MB
+  foundation_data_a0: {runtime: 5, mem_mb: 1200}  # measured: 1 jobs, longest 33.3 s, max_rss 471 MB
+  foundation_grid_study: {runtime: 9, mem_mb: 3100}  # measured: 1 jobs, longest 175.7 s, max_rss 1228 MB
+  job_config: {runtime: 5, mem_mb: 500}  # measured: 33 jobs, longest 0.5 s, max_rss 10 MB
+  membrane_curvature_data: {runtime: 5, mem_mb: 600}  # measured: 1 jobs, longest 7.4 s, max_rss 215 MB
+  membrane_curvature_data_law8: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 9.9 s, max_rss 148 MB
+  membrane_curvature_data_printed: {runtime: 5, mem_mb: 600}  # measured: 1 jobs, longest 7.8 s, max_rss 226 MB
+  membrane_data: {runtime: 5, mem_mb: 800}  # measured: 10 jobs, longest 6.4 s, max_rss 316 MB
+  notebook: {runtime: 5, mem_mb: 1300}  # measured: 5 jobs, longest 15.2 s, max_rss 506 MB
   rulegraph: {runtime: 5, mem_mb: 1000}  # not measured: the profile's value kept
   stress: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
-  stress_data: {runtime: 5, mem_mb: 2700}  # measured: 2 jobs, longest 56.6 s, max_rss 1068 MB
-  values_json: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 0.7 s, max_rss 78 MB
+  stress_data: {runtime: 5, mem_mb: 2200}  # measured: 2 jobs, longest 48.4 s, max_rss 842 MB
+  values_json: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 0.5 s, max_rss 3 MB
   work_precision: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
-  work_precision_data: {runtime: 8, mem_mb: 3000}  # measured: 2 jobs, longest 152.7 s, max_rss 1166 MB
+  work_precision_data: {runtime: 8, mem_mb: 2700}  # measured: 2 jobs, longest 140.5 s, max_rss 1049 MB
   workflow_config: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
