@@ -115,6 +115,7 @@ def membrane(cfg: dict) -> pd.DataFrame:
         methods = spec.get("methods", list(wp["membrane"]["methods"]))
         spec = {k: v for k, v in spec.items() if k not in ("reference", "methods")}
         scene = scene_from(cfg, **{k: v for k, v in spec.items() if k != "friction"})
+        label = f"{name} ({', '.join(f'{k} = {v:g}' for k, v in spec.items() if k != 'friction')})"
         solved = {}  # ν_F per Numerics: a reference grid that a method timed is not solved again
         for method in methods:
             m = wp["membrane"]["methods"][method]
@@ -126,7 +127,7 @@ def membrane(cfg: dict) -> pd.DataFrame:
                 values.append(sol.nu_F)
                 times.append(seconds)
                 solved[num] = sol.nu_F
-                rows.append({"scene": name, "method": method, "grid": grid_label([grid]),
+                rows.append({"scene": label, "method": method, "grid": grid_label([grid]),
                              "seconds": seconds, "value": sol.nu_F,
                              "operating_point": (grid, *scheme) == operating})  # fmt: skip
                 log.info("%s %s %s: %.3f s, nu_F = %.10f", name, method, rows[-1]["grid"],
@@ -134,7 +135,7 @@ def membrane(cfg: dict) -> pd.DataFrame:
             combined = "sequence" if m["accuracy"] == SPECTRAL else "richardson"
             for k in range(2, len(values)):
                 value, _, _ = extrapolate(values[k - 2 : k + 1], m, grids[k - 2 : k + 1])
-                rows.append({"scene": name, "method": f"{method}+{combined}",
+                rows.append({"scene": label, "method": f"{method}+{combined}",
                              "grid": grid_label(grids[k - 2 : k + 1]),
                              "seconds": sum(times[k - 2 : k + 1]), "value": value,
                              "operating_point": False})  # fmt: skip
@@ -145,7 +146,7 @@ def membrane(cfg: dict) -> pd.DataFrame:
         log.info("%s: reference nu_F = %.10f ± %.1e", name, reference, ref_error)
         ref_text = f"{kind} of accuracy {ref_spec['accuracy']} on {grid_label(ref_grids)}"
         for row in rows:
-            if row["scene"] == name:
+            if row["scene"] == label:
                 row.update(reference=reference, reference_error=ref_error,
                            reference_method=ref_text)
     table = pd.DataFrame(rows)
@@ -177,7 +178,7 @@ def foundation(cfg: dict) -> pd.DataFrame:
     rows = []
     for figure, overrides in wp["foundation"]["scenes"].items():
         scene = replace(base_scene(cfg), **{k: float(v) for k, v in overrides.items()})
-        value = next(iter(overrides.values()))
+        (key, value), *_ = overrides.items()
         solved, timed_rows = {}, []  # measures per Numerics: reference grids reuse the timed
         for method, m in wp["foundation"]["methods"].items():
             for grid in m["grids"]:
@@ -200,7 +201,7 @@ def foundation(cfg: dict) -> pd.DataFrame:
         for method, num, grid, seconds in timed_rows:
             for measure, (limit, error) in limits.items():
                 rows.append({
-                    "scene": f"{figure} ({value:g})", "measure": measure, "method": method,
+                    "scene": f"{figure} ({key} = {value:g})", "measure": measure, "method": method,
                     "grid": grid, "seconds": seconds, "value": solved[num][measure],
                     "reference": limit, "reference_error": error,
                     "reference_method": "Richardson limit in theta of the clustered grid "

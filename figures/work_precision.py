@@ -1,43 +1,93 @@
 """Work against precision (Sections 2.3 and 3.3): run time of a solve against its error, one
-panel per scene (and measure), one curve per method, from results/work_precision/*.csv
-(benchmarks/work_precision.py). The configured operating point is starred; points whose error
-the reference does not resolve (below 3× its error estimate, the dotted line) are hollow.
+panel per scene (columns) and measure (rows), one curve per method in one colour throughout,
+from results/work_precision/*.csv (benchmarks/work_precision.py). The configured operating
+point is starred; points whose error the reference does not resolve (below 3× its error
+estimate, the dotted line) are hollow; a grid that is itself the reference (error 0) is not
+drawn. One legend for the figure, below the panels.
 
     python -m figures.work_precision DATA.csv OUT.png OUT.pdf
 """
 
+import re
 import sys
 
 import numpy as np
 import pandas as pd
+from matplotlib.lines import Line2D
+from matplotlib.ticker import FuncFormatter
 
-from figures.common import plt, run
+from figures.common import SYMBOLS, plt, run
+
+MEASURES = {"displacement_l2": r"$\|u\|_{L^2(\omega)}$", "shear_resultant": "resultant shear"}
+METHODS = {"p2": "2nd-order differences", "p4": "4th-order differences",
+           "p4_graded": "4th-order, graded nodes", "spectral": "collocation",
+           "clustered": r"clustered $\theta$-grid (spectral)",
+           "uniform": r"uniform $\theta$-grid (2nd order)"}  # fmt: skip
+SUFFIXES = {"richardson": "Richardson of 3 grids", "sequence": "sequence of 3 grids"}
+PLAIN = FuncFormatter(lambda v, _: f"{v:g}")  # 0.5, 1, 2 on a log axis, not 2×10⁰
+SOME = FuncFormatter(lambda v, _: f"{v:g}" if f"{v:e}"[0] in "25" else "")  # minor: 2, 5 only
+
+
+def scene_title(scene: str) -> str:
+    """A scene label of the CSV, 'figure8 (E_bar = 100)' or 'law8 (tau_max = 1.5, c = 0)', as
+    'Figure 8: $\\bar E = 100$' or 'law (8): $\\tau_{\\max} = 1.5$, $c = 0$'."""
+    name, _, params = scene.partition(" (")
+    name = re.sub(r"^figure(\d+)$", r"Figure \1", name).replace("law8", "law (8)")
+    pairs = [f"${SYMBOLS.get(k, k)} = {v}$" for k, v in re.findall(r"(\w+) = ([^,)]+)", params)]
+    return f"{name}: {', '.join(pairs)}" if pairs else name
+
+
+def method_label(method: str) -> str:
+    """'p4+richardson' as '4th-order differences, Richardson of 3 grids' (config names kept
+    where `METHODS` has none)."""
+    base, _, combined = method.partition("+")
+    label = METHODS.get(base, base)
+    return f"{label}, {SUFFIXES.get(combined, combined)}" if combined else label
+
+
+def figure_number(scene: str) -> float:
+    """The figure a scene label names ('figure10 (...)': 10), for panels in paper order; others
+    keep their order (inf, a stable sort)."""
+    m = re.match(r"figure(\d+)", scene)
+    return int(m[1]) if m else float("inf")
 
 
 def draw(data: pd.DataFrame):
-    key = ["scene", "measure"] if "measure" in data else ["scene"]
-    panels = list(data.groupby(key, sort=False))
-    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 4.0),
-                             layout="constrained", squeeze=False)  # fmt: skip
-    for ax, (name, part) in zip(axes[0], panels, strict=True):
-        for i, (method, rows) in enumerate(part.groupby("method", sort=False)):
-            rows = rows.sort_values("seconds")
-            color = f"C{i}"
-            ax.loglog(rows["seconds"], rows["error"], "-", color=color, lw=1, alpha=0.6)
-            ok = rows["resolved"].astype(bool)
-            ax.loglog(rows["seconds"][ok], rows["error"][ok], "o", color=color, ms=5,
-                      label=method)  # fmt: skip
-            ax.loglog(rows["seconds"][~ok], rows["error"][~ok], "o", mfc="none", color=color,
-                      ms=5)  # fmt: skip
-            star = rows[rows["operating_point"].astype(bool)]
-            ax.loglog(star["seconds"], star["error"], "*", color="k", ms=14, zorder=5,
-                      label="configured" if i == 0 and len(star) else None)  # fmt: skip
-        ax.axhline(float(np.median(part["reference_error"])), color="0.4", ls=":", lw=1,
-                   label="reference error")  # fmt: skip
-        ax.set_title(" / ".join(np.atleast_1d(name)), fontsize="medium")
-        ax.set_xlabel("run time of a solve [s]")
-        ax.set_ylabel("relative error" if "measure" in data else r"error of $\nu_F$")
-        ax.legend(fontsize=7, loc="best")
+    scenes = sorted(dict.fromkeys(data["scene"]), key=figure_number)
+    measures = list(dict.fromkeys(data["measure"])) if "measure" in data else [None]
+    colors = {m: f"C{i}" for i, m in enumerate(dict.fromkeys(data["method"]))}
+    fig, axes = plt.subplots(len(measures), len(scenes), figsize=(4.6 * len(scenes),
+                             3.6 * len(measures) + 0.9), layout="constrained",
+                             squeeze=False)  # fmt: skip
+    for row, measure in zip(axes, measures, strict=True):
+        for ax, scene in zip(row, scenes, strict=True):
+            part = data[data["scene"] == scene]
+            if measure is not None:
+                part = part[part["measure"] == measure]
+            for method, rows in part.groupby("method", sort=False):
+                rows = rows[rows["error"] > 0].sort_values("seconds")  # 0: the reference
+                color, ok = colors[method], rows["resolved"].astype(bool)
+                ax.loglog(rows["seconds"], rows["error"], "-", color=color, lw=1, alpha=0.6)
+                ax.loglog(rows["seconds"][ok], rows["error"][ok], "o", color=color, ms=5)
+                ax.loglog(rows["seconds"][~ok], rows["error"][~ok], "o", mfc="none",
+                          color=color, ms=5)  # fmt: skip
+                star = rows[rows["operating_point"].astype(bool)]
+                ax.loglog(star["seconds"], star["error"], "*", color="k", ms=14, zorder=5)
+            ax.axhline(float(np.median(part["reference_error"])), color="0.4", ls=":", lw=1)
+            ax.xaxis.set_major_formatter(PLAIN)
+            ax.xaxis.set_minor_formatter(SOME)
+            ax.set_title(scene_title(scene), fontsize="medium")
+            ax.set_xlabel("run time of a solve [s]")
+        what = r"$\nu_F$" if measure is None else MEASURES.get(measure, measure)
+        row[0].set_ylabel(f"error of {what}" + ("" if measure is None else " (relative)"))
+    handles = [Line2D([], [], color=c, marker="o", label=method_label(m))
+               for m, c in colors.items()]  # fmt: skip
+    handles += [Line2D([], [], color="k", marker="*", ms=12, ls="none", label="configured"),
+                Line2D([], [], color="0.4", marker="o", mfc="none", ls="none",
+                       label="not resolved by the reference"),
+                Line2D([], [], color="0.4", ls=":", label="reference error")]  # fmt: skip
+    fig.legend(handles=handles, loc="outside lower center", ncols=min(len(handles), 4),
+               fontsize="small")  # fmt: skip
     first = data.iloc[0]
     fig.suptitle(f"Work against precision ({first['platform']}, {first['cpus']} CPUs, BLAS "
                  f"threads {first['blas_threads']}; medians of repeated solves)",
