@@ -140,6 +140,7 @@ class MembraneProblem:
         if self.num.symmetric:
             self.sym_u1 = g.where(x1="max")  # u1 = 0 on x1 = l/2, corners included
             self.sym_d1u2 = g.where(x1="max", **inner2)  # d1 u2 = 0
+            self._symmetry_rows()
         self.weights = grid_weights(g.axes, self.num.accuracy, self.jacobians)
         self.edge_weights = axis_weights(g.axes[0], self.num.accuracy,  # along x1
                                          self.jacobians and self.jacobians[0])
@@ -155,6 +156,15 @@ class MembraneProblem:
         self.slack_column = np.concatenate(slack + ([np.zeros(len(self.sym_u1) +
                                                               len(self.sym_d1u2))]
                                                     if self.num.symmetric else []))
+
+    def _symmetry_rows(self):
+        """The rows u¹ = 0 and ∂₁u² = 0 on x¹ = l/2 and their Jacobian (constant: made once)."""
+        g = self.grid
+        self._sym_d1 = g.derivative((0,))[self.sym_d1u2, :]
+        eye = sps.identity(g.size, format="csr")
+        rows = [sps.hstack([eye[self.sym_u1, :], sps.csr_matrix((len(self.sym_u1), g.size))]),
+                sps.hstack([sps.csr_matrix((len(self.sym_d1u2), g.size)), self._sym_d1])]
+        self._sym_jacobian = [r.toarray() for r in rows] if self.spectral else rows
 
     # -- the gauge ----------------------------------------------------------------------
     def _gauge_row(self, node=None) -> sps.csr_matrix:
@@ -186,18 +196,10 @@ class MembraneProblem:
         J = ([self.op.jacobian(k, U, n, p, jets, dense=dense) for n, k in self.blocks] if jacobian
              else None)  # fmt: skip
         if self.num.symmetric:
-            g = self.grid
-            D1 = g.derivative((0,))
             F.append(U[self.sym_u1])
-            F.append(D1[self.sym_d1u2, :] @ U[g.size :])
+            F.append(self._sym_d1 @ U[self.grid.size :])
             if jacobian:
-                eye = sps.identity(g.size, format="csr")
-                zero = sps.csr_matrix((len(self.sym_u1), g.size))
-                J.append(sps.hstack([eye[self.sym_u1, :], zero]))
-                zero = sps.csr_matrix((len(self.sym_d1u2), g.size))
-                J.append(sps.hstack([zero, D1[self.sym_d1u2, :]]))
-                if dense:
-                    J[-2:] = [block.toarray() for block in J[-2:]]
+                J += self._sym_jacobian
         F = np.concatenate(F)
         if not jacobian:
             return F
