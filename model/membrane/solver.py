@@ -137,9 +137,8 @@ class MembraneProblem:
         for end in ends:
             nodes = g.where(x1=end, **inner2)
             self.blocks += [(nodes, "free_normal"), (nodes, "free_shear")]
-        if self.num.symmetric:
-            self.sym_u1 = g.where(x1="max")  # u1 = 0 on x1 = l/2, corners included
-            self.sym_d1u2 = g.where(x1="max", **inner2)  # d1 u2 = 0
+        if self.num.symmetric:  # u1 = 0 on x1 = l/2 (corners included), d1 u2 = 0
+            self.sym_u1, self.sym_d1u2 = g.where(x1="max"), g.where(x1="max", **inner2)
             self._symmetry_rows()
         self.weights = grid_weights(g.axes, self.num.accuracy, self.jacobians)
         self.edge_weights = axis_weights(g.axes[0], self.num.accuracy,  # along x1
@@ -159,11 +158,10 @@ class MembraneProblem:
 
     def _symmetry_rows(self):
         """The rows u¹ = 0 and ∂₁u² = 0 on x¹ = l/2 and their Jacobian (constant: made once)."""
-        g = self.grid
-        self._sym_d1 = g.derivative((0,))[self.sym_d1u2, :]
-        eye = sps.identity(g.size, format="csr")
-        rows = [sps.hstack([eye[self.sym_u1, :], sps.csr_matrix((len(self.sym_u1), g.size))]),
-                sps.hstack([sps.csr_matrix((len(self.sym_d1u2), g.size)), self._sym_d1])]
+        n, u1, d1u2 = self.grid.size, self.sym_u1, self.sym_d1u2
+        self._sym_d1 = self.grid.derivative((0,))[d1u2, :]
+        rows = [sps.hstack([sps.identity(n, format="csr")[u1, :], sps.csr_matrix((len(u1), n))]),
+                sps.hstack([sps.csr_matrix((len(d1u2), n)), self._sym_d1])]
         self._sym_jacobian = [r.toarray() for r in rows] if self.spectral else rows
 
     # -- the gauge ----------------------------------------------------------------------
