@@ -22,7 +22,7 @@ def draw(data: pd.DataFrame):
     rows = [(tau, closure) for tau in TAUS for closure in dict.fromkeys(data["closure"])]
     reference = data[(data["candidate"] == "derived") & (data["closure"] == "derived_balance")]
     fig, axes = plt.subplots(len(rows), len(readings), figsize=(2.9 * len(readings),
-                             2.3 * len(rows)), sharex=True, squeeze=False,
+                             2.3 * len(rows)), sharex="col", squeeze=False,
                              layout="constrained")  # fmt: skip
     for line, (tau, closure) in zip(axes, rows, strict=True):
         ref = reference[reference["tau_max"] == tau]
