@@ -15,7 +15,9 @@ its estimate. ν* is the Richardson limit (finite differences) or the finest val
 error estimate, and the CSV says which (a scene may name its
 own ``reference`` and its ``methods``; the rows whose error is below 3× the reference's are not
 resolved by it: ``resolved`` false). A reference grid that a method has timed, with the same
-numerics, takes that solve's value instead of being solved again. The operating point is the
+numerics, takes that solve's value instead of being solved again; the reference's finest grid
+is not timed as a method's (its error would be measured against itself: 0 where the reference
+is that finest value), only solved once. The operating point is the
 configured finest grid with the configured scheme: the value the products report (they pay
 for the coarser grids too).
 
@@ -116,11 +118,15 @@ def membrane(cfg: dict) -> pd.DataFrame:
         spec = {k: v for k, v in spec.items() if k not in ("reference", "methods")}
         scene = scene_from(cfg, **{k: v for k, v in spec.items() if k != "friction"})
         label = f"{name} ({', '.join(f'{k} = {v:g}' for k, v in spec.items() if k != 'friction')})"
+        ref_grids = [tuple(g) for g in ref_spec["grids"]]
+        ref_nums = [membrane_numerics(cfg, spec, ref_spec, g) for g in ref_grids]
         solved = {}  # ν_F per Numerics: a reference grid that a method timed is not solved again
         for method in methods:
             m = wp["membrane"]["methods"][method]
             scheme = (m["accuracy"], tuple(m.get("grading", (0.0, 0.0))))
-            values, times, grids = [], [], [tuple(g) for g in m["grids"]]
+            grids = [tuple(g) for g in m["grids"]
+                     if membrane_numerics(cfg, spec, m, g) != ref_nums[-1]]  # fmt: skip
+            values, times = [], []
             for grid in grids:
                 num = membrane_numerics(cfg, spec, m, grid)
                 seconds, sol = timed(lambda num=num, sc=scene: solve(sc, num), repeats)
@@ -139,8 +145,6 @@ def membrane(cfg: dict) -> pd.DataFrame:
                              "grid": grid_label(grids[k - 2 : k + 1]),
                              "seconds": sum(times[k - 2 : k + 1]), "value": value,
                              "operating_point": False})  # fmt: skip
-        ref_grids = [tuple(g) for g in ref_spec["grids"]]
-        ref_nums = [membrane_numerics(cfg, spec, ref_spec, g) for g in ref_grids]
         ref_values = [solved[n] if n in solved else solve(scene, n).nu_F for n in ref_nums]
         reference, ref_error, kind = extrapolate(ref_values, ref_spec, ref_grids)
         log.info("%s: reference nu_F = %.10f ± %.1e", name, reference, ref_error)

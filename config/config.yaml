@@ -216,6 +216,7 @@ work_precision:
         friction: law8      # 1025 x 193 (59 s) gave 0.2037329, 5.9e-5 from it (2026-12-22)
         methods: [p2, p4]
         reference: {accuracy: 2, grids: [[129, 25], [257, 49], [513, 97]]}  # p2's, reused
+                          # (513 x 97, the reference itself, solved once, not timed)
     methods:              # scheme (accuracy, grading) and grid sequence: finite differences
       p2: {accuracy: 2, grids: [[33, 7], [65, 13], [129, 25], [257, 49], [513, 97]]}  # halving
       p4: {accuracy: 4, grids: [[25, 7], [49, 13], [97, 25], [193, 49]]}
