@@ -3,6 +3,7 @@ stated interpolation error holds at points off the nodes and off the holdouts, i
 are the belt equation, its chunks cover each node once and merge into the chart computed in
 one piece, and bad queries and refused nodes are named, never NaN."""
 
+import itertools
 import json
 import math
 import time
@@ -75,6 +76,24 @@ def test_interpolation_reproduces_the_nodes_and_answers_fast(nodes, stated):
         value, _ = chart.interpolate(table, row.ratio, row.beta, row.c)
         assert value == pytest.approx(float(row.correction), rel=1e-12, abs=1e-12)
     assert (time.perf_counter() - start) / len(nodes) < 0.1  # the first call builds the grid
+
+
+def test_interpolation_does_not_depend_on_numpy_s_global_random_state():
+    """SciPy computes barycentric weights in a random order of the nodes unless given a
+    generator. The same query must give the same bits whatever numpy's global state. The
+    chart has the axes of the configured 63.5° chart; unseeded, 20 seeds gave 6 different
+    results here."""
+    axes = {"ratio": [1.2, 1.5, 2.0, 3.0], "beta": [0.0, 0.05, 0.1, 0.15], "c": [-0.1, 0.0, 0.1]}
+    rows = [{"arc_deg": 63.5, "ratio": r, "beta": b, "c": c, "status": "result",
+             "nu_F": repr(math.log(r) / 1.1 * (1 + 0.2 * b) - 0.01 * c)}
+            for r, b, c in itertools.product(*axes.values())]  # fmt: skip
+    table = chart.Chart(pd.DataFrame(rows), 0.0)
+    probes = [(1.75, 0.125, 0.05), (1.35, 0.025, -0.05), (2.5, 0.075, -0.05), (1.3, 0.03, 0.02)]
+    values = set()
+    for seed in range(20):
+        np.random.seed(seed)
+        values.add(tuple(chart.interpolate(table, *point)[0] for point in probes))
+    assert len(values) == 1, values
 
 
 def test_c0_rows_are_the_belt_equation(cfg, nodes):

@@ -225,7 +225,9 @@ def _nu_F(chart: Chart, R: float, beta: float, c: float) -> float:
     v = values[tuple(windows)]
     coords = [np.log(axes[0]), axes[1], axes[2]]
     for x, w, q in zip(coords, windows, (math.log(R), beta, c), strict=True):
-        v = BarycentricInterpolator(x[w], v, axis=0)(q)
+        # rng fixed: SciPy computes the weights in a random order of the nodes, which moves
+        # the last bits of ν_F from one run to the next
+        v = BarycentricInterpolator(x[w], v, axis=0, rng=0)(q)
     return float(v)
 
 

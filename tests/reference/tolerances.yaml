@@ -182,6 +182,9 @@ chart/nodes:
 # Differences of interpolated and direct nu_F (~1e-3, each under the 1e-9 noise above): the
 # nu_F columns atol 1e-9 (stated_error_nu_F: 2 x that + one nu_F_error, 3e-9); over
 # mu_capstan (>= 0.167 at the holdouts) < 1e-8; relative, over nu_F >= 0.05 there, < 1e-7.
+# The interpolation's barycentric weights use a fixed generator (SciPy orders the nodes at
+# random otherwise: the medians moved by up to 5e-14 relative from run to run), so a run
+# writes the reference's bytes.
 chart/interpolation_error:
   default: {rtol: 0.0, atol: 1.0e-9}
   columns:
