@@ -25,7 +25,12 @@ METHODS = {"p2": "2nd-order differences", "p4": "4th-order differences",
            "uniform": r"uniform $\theta$-grid (2nd order)"}  # fmt: skip
 SUFFIXES = {"richardson": "Richardson of 3 grids", "sequence": "sequence of 3 grids"}
 PLAIN = FuncFormatter(lambda v, _: f"{v:g}")  # 0.5, 1, 2 on a log axis, not 2×10⁰
-SOME = FuncFormatter(lambda v, _: f"{v:g}" if f"{v:e}"[0] in "25" else "")  # minor: 2, 5 only
+
+
+def minor_labels(digits: str) -> FuncFormatter:
+    """Minor tick labels of a log axis at the leading digits ``digits`` only (2, 5: or 2, 3, 5
+    on an axis of less than a decade and a half)."""
+    return FuncFormatter(lambda v, _: f"{v:g}" if f"{v:e}"[0] in digits else "")
 
 
 def scene_title(scene: str) -> str:
@@ -75,7 +80,8 @@ def draw(data: pd.DataFrame):
                 ax.loglog(star["seconds"], star["error"], "*", color="k", ms=14, zorder=5)
             ax.axhline(float(np.median(part["reference_error"])), color="0.4", ls=":", lw=1)
             ax.xaxis.set_major_formatter(PLAIN)
-            ax.xaxis.set_minor_formatter(SOME)
+            lo, hi = ax.get_xlim()
+            ax.xaxis.set_minor_formatter(minor_labels("235" if hi / lo < 30 else "25"))
             ax.set_title(scene_title(scene), fontsize="medium")
             ax.set_xlabel("run time of a solve [s]")
         what = r"$\nu_F$" if measure is None else MEASURES.get(measure, measure)
