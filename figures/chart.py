@@ -11,9 +11,8 @@ import sys
 
 import matplotlib.pyplot as plt
 import numpy as np
-import pandas as pd
 
-from figures.common import save
+from figures.common import BadInput, check_targets, drawn, read_table, refused, save
 from model.core.errors import ModelError
 from model.membrane.chart import Chart, interpolate, read
 
@@ -68,10 +67,19 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("error", help="results/chart/interpolation_error.csv")
     parser.add_argument("charts", nargs="+", help="results/chart/arc<deg>.csv, one per arc")
     parser.add_argument("--out", nargs="+", required=True, help="PNG, PDF, ... to write")
-    args = parser.parse_args(argv)
-    stated = pd.read_csv(args.error).set_index("arc_deg")["stated_error_nu_F"]
-    charts = [read(path) for path in args.charts]
-    save(draw([Chart(t, float(stated[float(t["arc_deg"].iloc[0])])) for t in charts]), *args.out)
+    return refused(draw_and_save, parser.parse_args(argv))
+
+
+def draw_and_save(args) -> int:
+    check_targets(args.out)
+    error = read_table(args.error, "ERROR.csv")
+    tables = [read_table(path, "CHART.csv", read) for path in args.charts]
+    try:
+        stated = error.set_index("arc_deg")["stated_error_nu_F"]
+        charts = [Chart(t, float(stated[float(t["arc_deg"].iloc[0])])) for t in tables]
+    except KeyError as err:
+        raise BadInput(f"ERROR.csv or CHART.csv: no column or arc {err}") from None
+    save(drawn(draw, charts), *args.out)
     return 0
 
 

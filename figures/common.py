@@ -5,7 +5,9 @@ job's configuration, and the drawing functions of the figures of one kind (ν_F 
 for Section 2.3; one panel per measure of a surface quantity for Section 3.3)."""
 
 import argparse
+import inspect
 import json
+import sys
 from pathlib import Path
 
 import matplotlib
@@ -13,6 +15,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
+from matplotlib.backend_bases import FigureCanvasBase  # noqa: E402
 
 plt.rcParams.update(
     {
@@ -32,34 +35,111 @@ plt.rcParams.update(
 METADATA = {".pdf": {"CreationDate": None}}
 
 
+class BadInput(ValueError):
+    """An input a figure command refuses; the message names the argument (exit 2)."""
+
+
 def save(fig, *paths: str | Path) -> None:
-    """Save ``fig`` to every path (format from the suffix) and close it."""
+    """Save ``fig`` to every path (format from the suffix) and close it; a path that cannot
+    be written is refused (`BadInput`)."""
     for path in paths:
         path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(path, bbox_inches="tight", metadata=METADATA.get(path.suffix.lower()))
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            fig.savefig(path, bbox_inches="tight", metadata=METADATA.get(path.suffix.lower()))
+        except OSError as err:
+            plt.close(fig)
+            raise BadInput(f"OUT = {str(path)!r}: cannot be written ({err.strerror})") from None
     plt.close(fig)
 
 
 def run(draw, argv: list[str] | None = None) -> int:
-    """Command line of a figure module: draw the CSV into every output path; with ``--config``
-    (the data job's configuration, results/config/<job>.json), ``draw`` is given the scene of
-    its section too."""
+    """Command line of a figure module: draw the CSV into every output path; a ``draw`` of two
+    arguments is given the scene of the data job's configuration (``--config``,
+    results/config/<job>.json) too. Bad input: exit 2, one line naming it."""
     parser = argparse.ArgumentParser(usage="python -m figures.NAME DATA.csv OUT.png [OUT.pdf ...]"
                                      " [--config JOB.json]")  # fmt: skip
     parser.add_argument("source")
     parser.add_argument("targets", nargs="+")
     parser.add_argument("--config", help="the data job's configuration (its scene: the title)")
     args = parser.parse_args(argv)
-    data = pd.read_csv(args.source)
-    scene = None
-    if args.config:
-        with open(args.config) as f:
-            sections = json.load(f).values()
-        scene = next((s["scene"] for s in sections if isinstance(s, dict) and "scene" in s), None)
-    fig = draw(data) if scene is None else draw(data, scene)
+    return refused(draw_and_save, draw, args)
+
+
+def draw_and_save(draw, args) -> int:
+    check_targets(args.targets)
+    data = read_table(args.source, "DATA.csv")
+    needs_scene = len(inspect.signature(draw).parameters) > 1
+    if not needs_scene:
+        if args.config:
+            raise BadInput(f"--config = {args.config!r}: this figure takes no scene")
+        fig = drawn(draw, data)
+    else:
+        if not args.config:
+            raise BadInput("--config: this figure's title needs the data job's "
+                                 "configuration (results/config/<job>.json)")  # fmt: skip
+        fig = drawn(draw, data, read_scene(args.config))
     save(fig, *args.targets)
     return 0
+
+
+def refused(function, *args) -> int:
+    """``function(*args)``'s status, or 2 with one line on standard error if it refused its
+    input (`BadInput`)."""
+    try:
+        return function(*args)
+    except BadInput as err:
+        print(f"[figures] error: {err}", file=sys.stderr)
+        return 2
+
+
+def check_targets(paths: list[str]) -> None:
+    """Every output path's format is one matplotlib writes (refused before any drawing)."""
+    formats = FigureCanvasBase.get_supported_filetypes()
+    for path in paths:
+        suffix = Path(path).suffix.lower().lstrip(".")
+        if suffix not in formats:
+            raise BadInput(f"OUT = {path!r}: no format for its suffix (one of "
+                                 f"{', '.join(sorted(formats))})")  # fmt: skip
+
+
+def read_table(path: str, name: str, reader=pd.read_csv) -> pd.DataFrame:
+    """The CSV at ``path`` read by ``reader`` (``name``: the argument, for the message),
+    refused if it is missing, not a table, or has no rows."""
+    try:
+        data = reader(path)
+    except FileNotFoundError:
+        raise BadInput(f"{name} = {path!r}: no such file") from None
+    except (OSError, UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as err:
+        raise BadInput(f"{name} = {path!r}: not a CSV table ({type(err).__name__})") from None
+    if data.empty:
+        raise BadInput(f"{name} = {path!r}: no rows")
+    return data
+
+
+def read_scene(path: str) -> dict:
+    """The scene of a data job's configuration (results/config/<job>.json)."""
+    try:
+        with open(path) as f:
+            sections = json.load(f)
+    except FileNotFoundError:
+        raise BadInput(f"--config = {path!r}: no such file") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise BadInput(f"--config = {path!r}: not JSON ({type(err).__name__})") from None
+    scenes = [s["scene"] for s in sections.values() if isinstance(s, dict) and "scene" in s] \
+        if isinstance(sections, dict) else []
+    if not scenes or not isinstance(scenes[0], dict):
+        raise BadInput(f"--config = {path!r}: no section with a scene")
+    return scenes[0]
+
+
+def drawn(draw, data: pd.DataFrame, *scene: dict):
+    """``draw(data, *scene)``; a column or scene parameter it lacks is refused by name."""
+    try:
+        return draw(data, *scene)
+    except KeyError as err:
+        raise BadInput(f"no column or scene parameter {err}: the input is not this "
+                       "figure's") from None
 
 
 SYMBOLS = {

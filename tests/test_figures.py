@@ -1,9 +1,12 @@
-"""The figure scripts: PDFs that are the same bytes on every run, titles from the configured
-scene, Section 3.3's measures one per panel, and Figures 9-10 against the thickness a - a0.
-Drawn from the reference copies of the results (tests/reference/)."""
+"""The figure scripts: PDFs that are the same bytes on every run, bad input refused in one line
+(exit 2), titles from the configured scene, Section 3.3's measures one per panel, and Figures
+9-10 against the thickness a - a0. Drawn from the reference copies of the results
+(tests/reference/)."""
 
 import importlib
 import json
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -82,3 +85,54 @@ def test_drawn_against_the_thickness(name):
     ax = fig.axes[0]
     np.testing.assert_allclose(ax.get_lines()[0].get_xdata(), a - data["a0"])
     assert any("thickness" in x.get_xlabel() for x in fig.axes)
+
+
+def figure4_args(tmp_path, **changes) -> list[str]:
+    """Figure 4's command line as rule figure gives it, with ``changes`` to its arguments."""
+    cfg = tmp_path / "job.json"
+    cfg.write_text(json.dumps({"membrane": {"scene": scene("membrane")}}))
+    args = {"source": str(REFERENCE / "figure4.csv"), "out": str(tmp_path / "f.png"),
+            "--config": str(cfg), **changes}  # fmt: skip
+    return [args["source"], args["out"]] + (["--config", args["--config"]]
+                                            if args["--config"] else [])  # fmt: skip
+
+
+@pytest.mark.parametrize(("changes", "named"), [
+    ({"source": "missing.csv"}, "DATA.csv = 'missing.csv': no such file"),
+    ({"source": str(REFERENCE)}, "not a CSV table"),
+    ({"source": str(REFERENCE / "figure8.csv")}, "no column or scene parameter 'tau_max'"),
+    ({"out": "figure.xyz"}, "OUT = 'figure.xyz': no format"),
+    ({"out": "/proc/no/figure.png"}, "OUT = '/proc/no/figure.png': cannot be written"),
+    ({"--config": None}, "--config: this figure's title needs"),
+    ({"--config": "missing.json"}, "--config = 'missing.json': no such file"),
+    ({"--config": str(REFERENCE / "figure4.csv")}, "not JSON"),
+])  # fmt: skip
+def test_bad_input_is_refused_in_one_line_naming_it(changes, named, tmp_path, capsys):
+    """Exit 2 and one line on standard error naming the argument; nothing written."""
+    module = importlib.import_module("figures.figure4")
+    assert run(module.draw, figure4_args(tmp_path, **changes)) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("[figures] error: ") and named in err, err
+    assert not (tmp_path / "f.png").exists()
+
+
+def test_empty_table_and_unwanted_scene_are_refused(tmp_path, capsys):
+    module = importlib.import_module("figures.figure3")
+    header = tmp_path / "header.csv"
+    header.write_text((REFERENCE / "figure3.csv").read_text().splitlines()[0] + "\n")
+    assert run(module.draw, [str(header), str(tmp_path / "f.png")]) == 2
+    assert "no rows" in capsys.readouterr().err
+    cfg = tmp_path / "job.json"
+    cfg.write_text(json.dumps({"membrane": {"scene": scene("membrane")}}))
+    assert run(module.draw, [str(REFERENCE / "figure3.csv"), str(tmp_path / "f.png"),
+                             "--config", str(cfg)]) == 2  # fmt: skip
+    assert "this figure takes no scene" in capsys.readouterr().err
+
+
+def test_the_command_exits_2_without_a_traceback(tmp_path):
+    """``python -m figures.NAME`` itself, as a user runs it."""
+    done = subprocess.run([sys.executable, "-m", "figures.chart", "missing.csv", "arc90.csv",
+                           "--out", str(tmp_path / "chart.png")], cwd=ROOT,
+                          capture_output=True, text=True)  # fmt: skip
+    assert done.returncode == 2
+    assert done.stderr == "[figures] error: ERROR.csv = 'missing.csv': no such file\n"
