@@ -34,7 +34,8 @@ import yaml
 
 import model.foundation.contact as contact
 import model.foundation.responses as responses
-from model.core.products import compute, write_csv
+from model.core.files import write_csv
+from model.core.products import compute
 from model.foundation.grid import numerics_shape
 from model.foundation.mode_responses import TruncatedModeSolver
 from model.foundation.products import numerics, scenes

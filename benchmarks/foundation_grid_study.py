@@ -24,7 +24,7 @@ from model.__main__ import guarded
 from model.core import config as configuration
 from model.core.convergence import observed_order, richardson_limit
 from model.core.errors import ParameterError
-from model.core.products import write_csv
+from model.core.files import write_csv
 from model.foundation.products import grid_study
 
 ORDER_OF = ("displacement_l2", "shear_l2", "stress_l2", "displacement_l2_band", "shear_l2_band",

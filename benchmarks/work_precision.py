@@ -48,7 +48,7 @@ from model.core import config as configuration
 from model.core.convergence import observed_order, richardson_error, richardson_limit
 from model.core.errors import ParameterError
 from model.core.fd import SPECTRAL
-from model.core.products import write_csv
+from model.core.files import write_csv
 from model.membrane.estimates import error_order, richardson
 from model.membrane.products import scene_from
 from model.membrane.scene import Numerics

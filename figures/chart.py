@@ -12,8 +12,9 @@ import sys
 import matplotlib.pyplot as plt
 import numpy as np
 
-from figures.common import BadInput, check_targets, drawn, read_table, refused, save
-from model.core.errors import ModelError
+from figures.common import check_targets, drawn, refused, save
+from model.core.errors import ModelError, ParameterError
+from model.core.files import read_table
 from model.membrane.chart import Chart, interpolate, read
 
 SAMPLES = 60  # points per curve
@@ -78,7 +79,7 @@ def draw_and_save(args) -> int:
         stated = error.set_index("arc_deg")["stated_error_nu_F"]
         charts = [Chart(t, float(stated[float(t["arc_deg"].iloc[0])])) for t in tables]
     except KeyError as err:
-        raise BadInput(f"ERROR.csv or CHART.csv: no column or arc {err}") from None
+        raise ParameterError(f"ERROR.csv or CHART.csv: no column or arc {err}") from None
     save(drawn(draw, charts), *args.out)
     return 0
 

@@ -17,6 +17,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.backend_bases import FigureCanvasBase  # noqa: E402
 
+from model.core.errors import ParameterError  # noqa: E402
+from model.core.files import read_table, writable  # noqa: E402
+
 plt.rcParams.update(
     {
         "font.size": 11,
@@ -35,21 +38,12 @@ plt.rcParams.update(
 METADATA = {".pdf": {"CreationDate": None}}
 
 
-class BadInput(ValueError):
-    """An input a figure command refuses; the message names the argument (exit 2)."""
-
-
 def save(fig, *paths: str | Path) -> None:
-    """Save ``fig`` to every path (format from the suffix) and close it; a path that cannot
-    be written is refused (`BadInput`)."""
+    """Save ``fig`` to every path (format from the suffix) and close it."""
     for path in paths:
         path = Path(path)
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            fig.savefig(path, bbox_inches="tight", metadata=METADATA.get(path.suffix.lower()))
-        except OSError as err:
-            plt.close(fig)
-            raise BadInput(f"OUT = {str(path)!r}: cannot be written ({err.strerror})") from None
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(path, bbox_inches="tight", metadata=METADATA.get(path.suffix.lower()))
     plt.close(fig)
 
 
@@ -72,11 +66,11 @@ def draw_and_save(draw, args) -> int:
     needs_scene = len(inspect.signature(draw).parameters) > 1
     if not needs_scene:
         if args.config:
-            raise BadInput(f"--config = {args.config!r}: this figure takes no scene")
+            raise ParameterError(f"--config = {args.config!r}: this figure takes no scene")
         fig = drawn(draw, data)
     else:
         if not args.config:
-            raise BadInput("--config: this figure's title needs the data job's "
+            raise ParameterError("--config: this figure's title needs the data job's "
                                  "configuration (results/config/<job>.json)")  # fmt: skip
         fig = drawn(draw, data, read_scene(args.config))
     save(fig, *args.targets)
@@ -85,36 +79,23 @@ def draw_and_save(draw, args) -> int:
 
 def refused(function, *args) -> int:
     """``function(*args)``'s status, or 2 with one line on standard error if it refused its
-    input (`BadInput`)."""
+    input (`ParameterError`)."""
     try:
         return function(*args)
-    except BadInput as err:
+    except ParameterError as err:
         print(f"[figures] error: {err}", file=sys.stderr)
         return 2
 
 
 def check_targets(paths: list[str]) -> None:
-    """Every output path's format is one matplotlib writes (refused before any drawing)."""
+    """Every output path is writable, in a format matplotlib writes (refused before any
+    drawing)."""
     formats = FigureCanvasBase.get_supported_filetypes()
     for path in paths:
-        suffix = Path(path).suffix.lower().lstrip(".")
-        if suffix not in formats:
-            raise BadInput(f"OUT = {path!r}: no format for its suffix (one of "
+        if Path(path).suffix.lower().lstrip(".") not in formats:
+            raise ParameterError(f"OUT = {path!r}: no format for its suffix (one of "
                                  f"{', '.join(sorted(formats))})")  # fmt: skip
-
-
-def read_table(path: str, name: str, reader=pd.read_csv) -> pd.DataFrame:
-    """The CSV at ``path`` read by ``reader`` (``name``: the argument, for the message),
-    refused if it is missing, not a table, or has no rows."""
-    try:
-        data = reader(path)
-    except FileNotFoundError:
-        raise BadInput(f"{name} = {path!r}: no such file") from None
-    except (OSError, UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as err:
-        raise BadInput(f"{name} = {path!r}: not a CSV table ({type(err).__name__})") from None
-    if data.empty:
-        raise BadInput(f"{name} = {path!r}: no rows")
-    return data
+        writable(path, "OUT")
 
 
 def read_scene(path: str) -> dict:
@@ -123,13 +104,14 @@ def read_scene(path: str) -> dict:
         with open(path) as f:
             sections = json.load(f)
     except FileNotFoundError:
-        raise BadInput(f"--config = {path!r}: no such file") from None
+        raise ParameterError(f"--config = {path!r}: no such file") from None
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-        raise BadInput(f"--config = {path!r}: not JSON ({type(err).__name__})") from None
+        raise ParameterError(f"--config = {path!r}: not JSON ({type(err).__name__})") \
+            from None  # fmt: skip
     scenes = [s["scene"] for s in sections.values() if isinstance(s, dict) and "scene" in s] \
         if isinstance(sections, dict) else []
     if not scenes or not isinstance(scenes[0], dict):
-        raise BadInput(f"--config = {path!r}: no section with a scene")
+        raise ParameterError(f"--config = {path!r}: no section with a scene")
     return scenes[0]
 
 
@@ -138,7 +120,7 @@ def drawn(draw, data: pd.DataFrame, *scene: dict):
     try:
         return draw(data, *scene)
     except KeyError as err:
-        raise BadInput(f"no column or scene parameter {err}: the input is not this "
+        raise ParameterError(f"no column or scene parameter {err}: the input is not this "
                        "figure's") from None
 
 

@@ -31,11 +31,10 @@ import sys
 import time
 from pathlib import Path
 
-import pandas as pd
-
 from model.core import config as configuration
 from model.core.errors import ConvergenceError, InadmissibleScene, ParameterError
-from model.core.products import PRODUCTS, compute, write_csv, write_json
+from model.core.files import read_table, writable, write_csv, write_json
+from model.core.products import PRODUCTS, compute
 
 EXIT = {ParameterError: 2, InadmissibleScene: 3, ConvergenceError: 4}
 log = logging.getLogger("model")
@@ -69,8 +68,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{name}\t{product.compute}\treads: {', '.join(product.reads)}")
         return 0
     if args.command == "json":
-        write_json(pd.read_csv(args.source), args.target)
-        return 0
+        return guarded(run_json, args)
 
     if args.command == "infer":
         return guarded(run_infer, args)
@@ -78,14 +76,7 @@ def main(argv: list[str] | None = None) -> int:
         return guarded(run_chart, args)
     if len(args.out) != len(args.name):
         parser.error(f"{len(args.name)} products but {len(args.out)} --out files")
-    tables = []
-    status = guarded(compute_all, args, tables)
-    if status:
-        return status
-    for out, table in zip(args.out, tables, strict=True):
-        write_csv(table, out)
-        log.info("wrote %s (%d rows)", out, len(table))
-    return 0
+    return guarded(compute_all, args)
 
 
 def guarded(function, *args) -> int:
@@ -98,16 +89,29 @@ def guarded(function, *args) -> int:
         return next(code for cls, code in EXIT.items() if isinstance(err, cls))
 
 
-def compute_all(args, tables: list) -> int:
+def run_json(args) -> int:
+    writable(args.target, "OUT.json")
+    write_json(read_table(args.source, "IN.csv"), args.target)
+    return 0
+
+
+def compute_all(args) -> int:
+    """Every product computed (its --out checked first) before any is written."""
+    for out in args.out:
+        writable(out, "--out")
     if args.config_json is not None:
         config = configuration.load(text=args.config_json)
     else:
         config = configuration.load(args.config)
+    tables = []
     for name in args.name:
         start = time.perf_counter()
         log.info("computing %s", name)
         tables.append(compute(name, config))
         log.info("computed %s in %.2f s", name, time.perf_counter() - start)
+    for out, table in zip(args.out, tables, strict=True):
+        write_csv(table, out)
+        log.info("wrote %s (%d rows)", out, len(table))
     return 0
 
 
@@ -134,11 +138,14 @@ def run_chart(args) -> int:
     are: a job imports the code of its own section only)."""
     from model.membrane import chart
 
+    writable(args.out, "--out")
     config = configuration.load(args.config)
+    for section in ("chart", "membrane") if args.command != "chart-merge" else ("chart",):
+        configuration.entry(config, section)
     if args.command == "chart-chunk":
         table = chart.chunk(config, args.arc_deg, args.index)
     else:
-        tables = [chart.read(path) for path in args.tables]
+        tables = [read_table(path, "TABLE.csv", chart.read, chart.COLUMNS) for path in args.tables]
         table = (chart.merge(config, args.arc_deg, tables) if args.command == "chart-merge"
                  else chart.interpolation_error(config, {float(t["arc_deg"].iloc[0]): t
                                                          for t in tables}))  # fmt: skip
@@ -216,6 +223,8 @@ def run_infer(args) -> int:
         V=number("--speed", args.speed)).check()
     level = require_in_open_interval("--level", args.level, 0.0, 1.0)
     resamples, seed = count("--resamples", args.resamples, 1), count("--seed", args.seed, 0)
+    if args.json not in (None, "-"):
+        writable(args.json, "--json")
     methods = ["capstan", "belt"]
     material = plan = None
     chart_dir = Path(args.chart) if args.chart else None
@@ -223,7 +232,8 @@ def run_infer(args) -> int:
         from model.membrane.products import plan_from
 
         config = configuration.load(args.config)
-        material, plan = config["membrane"]["scene"], plan_from(config)
+        configuration.entry(config, "membrane.numerics")
+        material, plan = configuration.entry(config, "membrane.scene"), plan_from(config)
         methods.append("membrane")
     estimates = infer.infer(measurement, methods, material, plan, args.force_2d, level,
                             resamples, seed, chart_dir)
@@ -242,8 +252,7 @@ def run_infer(args) -> int:
         if args.json == "-":
             print(text)
         else:
-            with open(args.json, "w") as f:
-                print(text, file=f)
+            Path(args.json).write_text(text + "\n")
     return 0
 
 

@@ -47,8 +47,10 @@ SECTION_CODE["forensics_foundation"] = sorted({*SECTION_CODE["foundation"],
 
 
 def figure_code(name: str) -> list[str]:
-    """A figure script and the shared drawing module."""
-    return [f"figures/{name}.py", "figures/common.py"]
+    """A figure script, the shared drawing module and what it imports of the model (its
+    input checks)."""
+    return [f"figures/{name}.py", "figures/common.py", "model/__init__.py",
+            "model/core/__init__.py", "model/core/errors.py", "model/core/files.py"]
 
 
 class Drawing(NamedTuple):

@@ -14,7 +14,7 @@ import yaml
 
 from model import __main__ as cli
 from model.core.config import load
-from model.core.products import write_csv
+from model.core.files import write_csv
 
 with open("config/config.yaml") as _f:
     CONFIG = yaml.safe_load(_f)
@@ -191,3 +191,73 @@ def test_a_json_configuration_file_keeps_its_numbers(tmp_path):
     path.write_text(json.dumps(cfg))
     assert path.read_text().count("1e-11") == 1
     assert load(path)["membrane"]["numerics"]["newton_tol"] == 1e-11
+
+
+def files(tmp_path) -> dict:
+    """Bad files a user may name: a folder, a plain file (as a folder), binary bytes, an empty
+    file, a table that is not the command's."""
+    (tmp_path / "plain").write_text("x\n")
+    (tmp_path / "binary").write_bytes(b"\xff\xfe\x00bad")
+    (tmp_path / "empty").write_text("")
+    (tmp_path / "other.csv").write_text("k,v\na,1\na,2\n")
+    (tmp_path / "empty.json").write_text("{}")
+    names = {"plain": "plain", "binary": "binary", "empty": "empty", "other": "other.csv",
+             "empty_json": "empty.json"}  # fmt: skip
+    return {key: str(tmp_path / name) for key, name in names.items()} | {"dir": str(tmp_path)}
+
+
+RIG = ["infer", "--mass-g", "10", "--tmax-g", "16", "--width", "3cm", "--density-gsm", "50",
+       "--radius", "5cm"]  # fmt: skip
+BAD_FILES = {  # id: (argv with {name} for files(), the words the message must hold)
+    "config a folder": ("run table1 --out {dir}/o.csv --config {dir}", "cannot be read"),
+    "config binary": ("run table1 --out {dir}/o.csv --config {binary}", "cannot be read"),
+    "out under a file": ("run table1 --out {plain}/o.csv", "--out = "),
+    "out a folder": ("run table1 --out {dir}", "a folder, not a file"),
+    "out empty": ("run table1 --out=", "--out = '': an empty path"),
+    "out unwritable": ("run table1 --out /proc/o.csv", "cannot write in /proc"),
+    "json missing": ("json {dir}/missing.csv {dir}/o.json", "IN.csv = "),
+    "json empty": ("json {empty} {dir}/o.json", "not a CSV table"),
+    "json binary": ("json {binary} {dir}/o.json", "not a CSV table"),
+    "json keys repeat": ("json {other} {dir}/o.json", "is not unique"),
+    "json target": ("json {other} {plain}/o.json", "OUT.json = "),
+    "infer section": (" ".join(RIG) + " --2d --config {empty_json}", "lacks 'membrane'"),
+    "infer json": (" ".join(RIG) + " --json {plain}/o.json", "--json = "),
+    "chart section": ("chart-chunk 90 0 --config {empty_json} --out {dir}/c.csv",
+                      "lacks 'chart'"),
+    "chart table": ("chart-merge 90 {other} --config config/config.yaml --out {dir}/m.csv",
+                    "no column node"),
+    "chart missing": ("chart-error {dir}/x.csv --config config/config.yaml --out {dir}/e.csv",
+                      "no such file"),
+    "chart out": ("chart-chunk 90 0 --config config/config.yaml --out {plain}/c.csv", "--out = "),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_FILES))
+def test_bad_files_exit_2_in_one_line_before_any_work(case, tmp_path, capsys):
+    """A path that cannot be read or written is refused by name before anything is computed
+    (an output path included), and nothing is left behind."""
+    argv, words = BAD_FILES[case]
+    named = files(tmp_path)
+    before = sorted(p.name for p in tmp_path.iterdir())
+    assert cli.main(argv.format(**named).split()) == 2
+    err = capsys.readouterr().err
+    lines = [line for line in err.splitlines() if "[model] error" in line]
+    assert len(lines) == 1 and words in lines[0], err
+    assert "Traceback" not in err and "computing" not in err and "solved" not in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == before
+
+
+def test_a_raw_data_file_that_is_not_text_exits_2(tmp_path, capsys):
+    (tmp_path / "raw.csv").write_bytes(b"\xff\xfe\x00bad")
+    cfg = {"experiment": {**CONFIG["experiment"], "raw_data": str(tmp_path / "raw.csv")}}
+    status, errors = run(tmp_path, "table1", cfg, capsys)
+    assert status == 2 and len(errors) == 1 and "experiment.raw_data" in errors[0], errors
+
+
+def test_a_fields_folder_that_is_a_file_exits_2_before_the_solves(tmp_path, capsys):
+    (tmp_path / "plain").write_text("x\n")
+    cfg = {"foundation": {**copy.deepcopy(CONFIG["foundation"]),
+                          "fields_dir": str(tmp_path / "plain")}}  # fmt: skip
+    cfg["foundation"]["numerics"].update(SMALL_FOUNDATION)
+    status, errors = run(tmp_path, "figure8", cfg, capsys)
+    assert status == 2 and len(errors) == 1 and "foundation.fields_dir" in errors[0], errors

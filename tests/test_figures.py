@@ -102,7 +102,7 @@ def figure4_args(tmp_path, **changes) -> list[str]:
     ({"source": str(REFERENCE)}, "not a CSV table"),
     ({"source": str(REFERENCE / "figure8.csv")}, "no column or scene parameter 'tau_max'"),
     ({"out": "figure.xyz"}, "OUT = 'figure.xyz': no format"),
-    ({"out": "/proc/no/figure.png"}, "OUT = '/proc/no/figure.png': cannot be written"),
+    ({"out": "/proc/no/figure.png"}, "OUT = '/proc/no/figure.png': cannot write in /proc"),
     ({"--config": None}, "--config: this figure's title needs"),
     ({"--config": "missing.json"}, "--config = 'missing.json': no such file"),
     ({"--config": str(REFERENCE / "figure4.csv")}, "not JSON"),

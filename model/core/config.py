@@ -67,6 +67,9 @@ def load(path: str | Path | None = None, text: str | None = None) -> dict:
                 config = json.load(f) if str(path).endswith(".json") else yaml.safe_load(f)
     except FileNotFoundError:
         raise ParameterError(f"configuration file {path} does not exist") from None
+    except (OSError, UnicodeDecodeError) as err:
+        raise ParameterError(f"configuration file {path} cannot be read "
+                             f"({type(err).__name__})") from None  # fmt: skip
     except (yaml.YAMLError, json.JSONDecodeError) as err:
         first = str(err).splitlines()[0]
         raise ParameterError(f"configuration {path or 'text'} is not valid YAML/JSON: {first}") \

@@ -8,11 +8,7 @@ by `model.core.config`) and returns a pandas DataFrame; it reads only the entrie
 """
 
 import importlib
-import json
-import os
-import tempfile
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -94,39 +90,3 @@ def compute(name: str, config: dict) -> pd.DataFrame:
             "nothing written"
         )
     return table
-
-
-def write_csv(table: pd.DataFrame, path: str | Path) -> None:
-    """Write ``table`` to ``path`` atomically (a partial file is never left behind)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    os.chmod(tmp, 0o666 & ~_umask())  # as an ordinary new file (mkstemp makes it owner-only)
-    try:
-        table.to_csv(tmp, index=False, float_format=lambda x: repr(float(x)))
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-def write_json(table: pd.DataFrame, path: str | Path) -> None:
-    """Write ``table`` to ``path`` atomically as one JSON object keyed by its first column
-    (which must be unique): ``{key: {column: value, ...}, ...}``."""
-    key = table.columns[0]
-    if table[key].duplicated().any():
-        raise ValueError(f"{path}: first column {key!r} is not unique; nothing written")
-    records = json.loads(table.set_index(key).to_json(orient="index", double_precision=15))
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(json.dumps(records, indent=2) + "\n")
-    os.replace(tmp, path)

@@ -36,9 +36,13 @@ def load_raw_table(path: str | Path) -> pd.DataFrame:
     path = Path(path)
     if not path.is_file():
         raise ParameterError(f"experiment.raw_data: no such file {path}")
-    with open(path, newline="") as f:
-        lines = [(n, row) for n, row in enumerate(csv.reader(f), start=1)
-                 if row and not row[0].lstrip().startswith("#")]  # fmt: skip
+    try:
+        with open(path, newline="") as f:
+            lines = [(n, row) for n, row in enumerate(csv.reader(f), start=1)
+                     if row and not row[0].lstrip().startswith("#")]  # fmt: skip
+    except (OSError, UnicodeDecodeError, csv.Error) as err:
+        raise ParameterError(f"experiment.raw_data: {path} cannot be read as CSV "
+                             f"({type(err).__name__})") from None  # fmt: skip
     if not lines:
         raise ParameterError(f"{path}: no header line")
     (_, header), rows = lines[0], lines[1:]

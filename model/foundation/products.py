@@ -26,6 +26,7 @@ import numpy as np
 import pandas as pd
 
 from model.core.errors import InadmissibleScene, ResolutionError
+from model.core.files import writable
 from model.foundation.balance import imbalance, resultants
 from model.foundation.contact import Solution, solve_scene
 from model.foundation.scene import Numerics, Scene
@@ -134,6 +135,9 @@ def figure_table(cfg: dict, figure: str) -> pd.DataFrame:
     were obtained (limiting fraction, iterations, residual, grid)."""
     num = numerics(cfg, figure)
     todo = scenes(cfg, figure)  # all parameters validated before the first solve
+    fields_dir = cfg["foundation"]["fields_dir"]
+    if fields_dir:  # a folder to write in, checked before the solves
+        writable(Path(fields_dir.format(figure=figure)) / "check.npz", "foundation.fields_dir")
     solved = []
     for v, sc in todo:
         start = time.perf_counter()
@@ -143,7 +147,6 @@ def figure_table(cfg: dict, figure: str) -> pd.DataFrame:
                  time.perf_counter() - start)  # fmt: skip
     first, cols = COLUMNS[figure]
     rows = [{first: v, **{k: measures(sol)[k] for k in cols + DIAGNOSTICS}} for v, sol in solved]
-    fields_dir = cfg["foundation"]["fields_dir"]
     if fields_dir:  # only after every scene has converged; "{figure}" names the figure
         for v, sol in solved:
             save_fields(sol, Path(fields_dir.format(figure=figure)) / f"{figure}_{first}_{v:g}.npz")
