@@ -20,6 +20,8 @@ from pathlib import Path
 
 from docs.front_page import claims_table
 from docs.values import Results
+from model.core.errors import ParameterError
+from model.core.files import read_json_object, writable
 
 ROOT = Path(__file__).resolve().parents[1]
 PAGES = ROOT / "docs" / "pages"
@@ -55,23 +57,59 @@ def main(argv: list[str] | None = None) -> int:
                         help="JSON: page name -> the results files it reads")
     parser.add_argument("--out", default="results/site")
     args = parser.parse_args(argv)
-    with tempfile.TemporaryDirectory(prefix="site-") as tmp:
-        src = Path(tmp) / "src"
-        src.mkdir()
+    try:
+        config, pages = checked(args)
+        with tempfile.TemporaryDirectory(prefix="site-") as tmp:
+            return build(args, config, pages, Path(tmp))
+    except ParameterError as err:
+        print(f"[docs.build] error: {err}", file=sys.stderr)
+        return 2
+
+
+def checked(args) -> tuple[dict, dict]:
+    """(the configuration, the pages' reads), once every argument is checked (ParameterError
+    naming the first bad one). An existing ``--out`` is replaced only if it is a site Sphinx
+    built (its .buildinfo) or empty: never another folder."""
+    for flag, folder in (("--results", args.results), ("--notebooks", args.notebooks)):
+        if not Path(folder).is_dir():
+            raise ParameterError(f"{flag} = {folder!r}: not a folder")
+    if not Path(args.rulegraph).is_file():
+        raise ParameterError(f"--rulegraph = {args.rulegraph!r}: no such file")
+    config = read_json_object(args.config, "--config")
+    try:
+        pages = json.loads(args.pages_json)
+    except json.JSONDecodeError:
+        raise ParameterError("--pages-json: not JSON") from None
+    if not isinstance(pages, dict):
+        raise ParameterError("--pages-json: not a JSON object")
+    out = Path(args.out)
+    if out.exists() and not (out.is_dir() and ((out / ".buildinfo").is_file()
+                                               or not any(out.iterdir()))):  # fmt: skip
+        raise ParameterError(f"--out = {args.out!r}: exists and is not a built site (no "
+                             ".buildinfo): not replaced")  # fmt: skip
+    writable(out / "index.html", "--out")
+    return config, pages
+
+
+def build(args, config: dict, pages: dict, tmp: Path) -> int:
+    """Stage the pages in ``tmp`` and run Sphinx into ``--out``; its exit status."""
+    src = tmp / "src"
+    src.mkdir()
+    try:
         stage(src, args)
-        settings = {"results": str(Path(args.results).resolve()),
-                    "extra": str(Path(tmp) / "extra"),
-                    "config": json.loads(Path(args.config).read_text()),
-                    "pages": json.loads(args.pages_json)}  # fmt: skip
-        (src / "_settings.json").write_text(json.dumps(settings))
-        env = {**os.environ, "SITE_SETTINGS": str(src / "_settings.json")}
-        out = Path(args.out)
-        if out.exists():
-            shutil.rmtree(out)
-        command = [sys.executable, "-m", "sphinx", "-b", "html", "-q", "-W", "--keep-going",
-                   "-c", str(ROOT / "docs"), "-d", str(Path(tmp) / "doctrees"), str(src),
-                   str(out)]  # fmt: skip
-        return subprocess.run(command, env=env).returncode
+    except FileNotFoundError as err:  # a results file the pages read (docs.values)
+        raise ParameterError(f"--results = {args.results!r}: {err}") from None
+    settings = {"results": str(Path(args.results).resolve()), "extra": str(tmp / "extra"),
+                "config": config, "pages": pages}  # fmt: skip
+    (src / "_settings.json").write_text(json.dumps(settings))
+    env = {**os.environ, "SITE_SETTINGS": str(src / "_settings.json")}
+    out = Path(args.out)
+    if out.exists():
+        shutil.rmtree(out)
+    command = [sys.executable, "-m", "sphinx", "-b", "html", "-q", "-W", "--keep-going",
+               "-c", str(ROOT / "docs"), "-d", str(tmp / "doctrees"), str(src),
+               str(out)]  # fmt: skip
+    return subprocess.run(command, env=env).returncode
 
 
 if __name__ == "__main__":

@@ -46,11 +46,15 @@ SECTION_CODE["forensics_foundation"] = sorted({*SECTION_CODE["foundation"],
                                                "model/core/parallel.py"})  # fmt: skip
 
 
+# the model's input checks (`model.core.files`), imported by the figure scripts, the notebook
+# runner and the site's build
+INPUT_CHECKS = ["model/__init__.py", "model/core/__init__.py", "model/core/errors.py",
+                "model/core/files.py"]  # fmt: skip
+
+
 def figure_code(name: str) -> list[str]:
-    """A figure script, the shared drawing module and what it imports of the model (its
-    input checks)."""
-    return [f"figures/{name}.py", "figures/common.py", "model/__init__.py",
-            "model/core/__init__.py", "model/core/errors.py", "model/core/files.py"]
+    """A figure script, the shared drawing module and the input checks."""
+    return [f"figures/{name}.py", "figures/common.py", *INPUT_CHECKS]
 
 
 class Drawing(NamedTuple):

@@ -4,7 +4,7 @@ import psutil
 
 from model.core.products import PRODUCTS
 from rules.code import CLI as CLI_CODE
-from rules.code import SECTION_CODE, Drawing, figure_code, package_code
+from rules.code import INPUT_CHECKS, SECTION_CODE, Drawing, figure_code, package_code
 
 
 def product_job(job, products, values=None):

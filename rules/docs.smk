@@ -7,6 +7,7 @@ import glob
 
 SITE_CODE = [
     *package_code("docs"),
+    *INPUT_CHECKS,
     *sorted(glob.glob("docs/pages/*.md")),
     "docs/_static/site.css",
     "paper/errata.md",

@@ -26,7 +26,7 @@ for _name in NOTEBOOKS:
 rule notebook:
     input:
         notebook="paper/{name}.py",
-        runner=["scripts/run_notebook.py", "docs/notebook.py"],
+        runner=["scripts/run_notebook.py", "docs/notebook.py", *INPUT_CHECKS],
         reads=lambda w: NOTEBOOK_INPUTS.get(
             w.name, package_code("model") + package_code("figures") + package_code("derivations")
         ),

@@ -23,6 +23,8 @@ from nbclient import NotebookClient
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 from docs.notebook import ENV  # noqa: E402
+from model.core.errors import ParameterError  # noqa: E402
+from model.core.files import read_json_object, writable  # noqa: E402
 
 
 def execute(path: str | Path, timeout: int = 600, config_json: str | None = None):
@@ -43,14 +45,33 @@ def execute(path: str | Path, timeout: int = 600, config_json: str | None = None
     return notebook
 
 
-def main() -> int:
+def checked(args) -> str | None:
+    """The configuration's JSON text, once the arguments are checked (ParameterError naming
+    the first bad one): a notebook file, a JSON object, an output path that can be written."""
+    path = Path(args.notebook)
+    if not path.is_file() or path.suffix != ".py":
+        raise ParameterError(f"NOTEBOOK = {args.notebook!r}: not a jupytext notebook file "
+                             "(paper/NN_*.py)")  # fmt: skip
+    if args.out:
+        writable(args.out, "--out")
+    if not args.config:
+        return None
+    read_json_object(args.config, "--config")
+    return Path(args.config).read_text()
+
+
+def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("notebook")
     parser.add_argument("--config", help="JSON file of the configuration sections it reads")
     parser.add_argument("--out", help="write the executed notebook (.ipynb) here")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
+    try:
+        config_json = checked(args)
+    except ParameterError as err:
+        print(f"[run_notebook] error: {err}", file=sys.stderr)
+        return 2
     start = time.perf_counter()
-    config_json = Path(args.config).read_text() if args.config else None
     notebook = execute(args.notebook, config_json=config_json)
     print(f"executed {args.notebook} in {time.perf_counter() - start:.1f} s", file=sys.stderr)
     if args.out:

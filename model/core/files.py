@@ -33,6 +33,20 @@ def read_table(path: str | Path, flag: str, reader=pd.read_csv, columns=()) -> p
     return table
 
 
+def read_json_object(path: str | Path, flag: str) -> dict:
+    """The JSON object in the file ``path``; ParameterError naming ``flag`` otherwise."""
+    try:
+        value = json.loads(Path(path).read_text())
+    except FileNotFoundError:
+        raise ParameterError(f"{flag} = {str(path)!r}: no such file") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise ParameterError(f"{flag} = {str(path)!r}: not JSON ({type(err).__name__})") \
+            from None  # fmt: skip
+    if not isinstance(value, dict):
+        raise ParameterError(f"{flag} = {str(path)!r}: not a JSON object")
+    return value
+
+
 def writable(path: str | Path, flag: str) -> Path:
     """``path``, checked to be writable as a file (a trial file made and removed in its
     nearest existing folder); ParameterError naming ``flag`` otherwise."""
