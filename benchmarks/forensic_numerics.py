@@ -42,7 +42,7 @@ def study(cfg: dict):
 
 
 def main(argv=None) -> int:
-    cfg, repeats = config_and_repeats(__doc__, argv, 3)
+    cfg, repeats = config_and_repeats(__doc__, argv, 3, "membrane", "forensics")
     sides = {"configured": cfg, "second order": second_order(cfg)}
     times, out = {k: [] for k in sides}, {}
     for i in range(repeats):

@@ -29,8 +29,8 @@ import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
 
+import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import pandas as pd
-import yaml
 
 import model.foundation.contact as contact
 import model.foundation.responses as responses
@@ -103,15 +103,15 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--config", default="config/config.yaml")
     parser.add_argument("--out", required=True)
-    parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--figure-repeats", type=int, default=1)
-    parser.add_argument("--regression-repeats", type=int, default=3)
-    parser.add_argument("--separate-repeats", type=int, default=3)
-    parser.add_argument("--workflow-repeats", type=int, default=3)
+    parser.add_argument("--repeats", type=arguments.at_least(1), default=3)
+    parser.add_argument("--figure-repeats", type=arguments.at_least(1), default=1)
+    parser.add_argument("--regression-repeats", type=arguments.at_least(0), default=3)
+    parser.add_argument("--separate-repeats", type=arguments.at_least(0), default=3)
+    parser.add_argument("--workflow-repeats", type=arguments.at_least(0), default=3)
     parser.add_argument("--skip-solver", action="store_true", help="only the process timings")
     args = parser.parse_args(argv)
-    with open(args.config) as f:
-        cfg = yaml.safe_load(f)
+    cfg = arguments.config(parser, args.config, "foundation")
+    arguments.out(parser, args.out)
     num = numerics(cfg)
     rows = []
 

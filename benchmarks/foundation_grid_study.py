@@ -18,6 +18,7 @@ import logging
 import sys
 import time
 
+import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import numpy as np
 
 from model.__main__ import guarded
@@ -59,6 +60,7 @@ def main(argv=None) -> int:
     parser.add_argument("--grids", help="grids replacing foundation.grid_study: 10x30,20x60,...")
     parser.add_argument("--out", required=True)
     args = parser.parse_args(argv)
+    arguments.out(parser, args.out)
     logging.basicConfig(level=logging.INFO, stream=sys.stderr,
                         format="%(asctime)s %(name)s: %(message)s", datefmt="%H:%M:%S")
     return guarded(study, args)  # a model error: one line, the CLI's exit status
@@ -66,7 +68,8 @@ def main(argv=None) -> int:
 
 def study(args) -> int:
     cfg = configuration.load(args.config)
-    if args.grids:
+    configuration.entry(cfg, "foundation.grid_study")
+    if args.grids is not None:
         try:
             grids = [[int(n) for n in g.split("x", 1)] for g in args.grids.split(",")]
             if any(len(g) != 2 for g in grids):

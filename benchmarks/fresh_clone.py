@@ -28,6 +28,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -167,6 +168,12 @@ def main(argv=None) -> int:
     parser.add_argument("--keep", action="store_true", help="keep the clone (its path is printed)")
     parser.add_argument("--out", type=Path, help="write the measures as a CSV")
     args = parser.parse_args(argv)
+    arguments.out(parser, args.out)
+    found = subprocess.run(["git", "rev-parse", "--verify", "--quiet", f"{args.commit}^{{commit}}"],
+                           cwd=ROOT, capture_output=True, text=True)  # fmt: skip
+    if not args.commit or found.returncode != 0:
+        parser.exit(2, f"{parser.prog}: error: --commit = {args.commit!r}: not a commit of "
+                       "this repository\n")  # fmt: skip
     where = Path(tempfile.mkdtemp(prefix="fresh_clone_")) / "clone"
     subprocess.run(["git", "clone", "--quiet", "--no-hardlinks", str(ROOT), str(where)],
                    check=True)  # fmt: skip

@@ -117,7 +117,7 @@ def scan_rows(cfg: dict, repeats: int) -> list[str]:
 
 
 def main(argv=None) -> int:
-    cfg, repeats = config_and_repeats(__doc__, argv, 5)
+    cfg, repeats = config_and_repeats(__doc__, argv, 5, "membrane")
     for row in ordering_rows(cfg, [(129, 25), (257, 49)], repeats) + scan_rows(cfg, repeats):
         print(row)
     return 0

@@ -23,6 +23,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import pandas as pd
 import yaml
 
@@ -85,10 +86,11 @@ def run(scheme: str, numerics: dict | None, cores: int, index: int) -> dict:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--cores", type=int, default=2)
+    parser.add_argument("--repeats", type=arguments.at_least(1), default=3)
+    parser.add_argument("--cores", type=arguments.at_least(1), default=2)
     parser.add_argument("--out", type=Path)
     args = parser.parse_args(argv)
+    arguments.out(parser, args.out)
     rows = []
     for i in range(args.repeats):
         rows.append(run("baseline", BASELINE, args.cores, i))

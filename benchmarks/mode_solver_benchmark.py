@@ -23,10 +23,11 @@ import sys
 import time
 from dataclasses import replace
 
+import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import numpy as np
 import pandas as pd
-import yaml
 
+from model.core.errors import ParameterError
 from model.core.theta_grid import theta_grid
 from model.foundation.contact_grid import SHELL_LAYERS, ContactGrid
 from model.foundation.mode_responses import TruncatedModeSolver
@@ -49,20 +50,35 @@ def timed(fn, repeats):
     return (statistics.median(times), min(times), max(times)), result
 
 
+def grid_of(text: str, theta_width: float | None):
+    """(shape, θ-grid) of ``--shapes`` entry ``text`` (n_x x n_θ x n_r); ParameterError."""
+    try:
+        shape = tuple(int(v) for v in text.split("x"))
+    except ValueError:
+        shape = ()
+    if len(shape) != 3 or min(shape) < 2:
+        raise ParameterError(f"--shapes entry {text!r}: expected n_x x n_theta x n_r, each "
+                             "at least 2, e.g. 41x960x31")  # fmt: skip
+    return shape, theta_grid(shape[1], theta_width)
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--config", default="config/config.yaml")
     parser.add_argument("--shapes", default="41x960x31,41x3840x31")
     parser.add_argument("--theta-width", type=float, default=None)
-    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--repeats", type=arguments.at_least(1), default=3)
     parser.add_argument("--out", help="CSV of the table (default: printed only)")
     args = parser.parse_args(argv)
-    with open(args.config) as f:
-        scene = replace(Scene.from_config(yaml.safe_load(f)["foundation"]["scene"]), E_bar=1.0)
+    cfg = arguments.config(parser, args.config, "foundation.scene")
+    arguments.out(parser, args.out)
+    scene = replace(Scene.from_config(cfg["foundation"]["scene"]), E_bar=1.0)
+    try:
+        shapes = [(text, *grid_of(text, args.theta_width)) for text in args.shapes.split(",")]
+    except ParameterError as err:
+        arguments.refuse(parser, err)
     table = []
-    for text in args.shapes.split(","):
-        shape = tuple(int(v) for v in text.split("x"))
-        theta = theta_grid(shape[1], args.theta_width)
+    for text, shape, theta in shapes:
         grid = ContactGrid(scene, shape, (1.0, 1.0), theta)
         sources = load_sources(grid.ix.size, symmetric=True)
         c, s = theta.modes().stencil(2 * math.pi / shape[1])

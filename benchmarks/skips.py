@@ -15,8 +15,8 @@ import statistics
 import sys
 import time
 
+import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import pandas as pd
-import yaml
 
 from model.foundation.contact import ContactSolver
 from model.foundation.forensics import surface_displacement
@@ -26,17 +26,20 @@ from model.foundation.responses import _unit_responses
 from model.membrane.products import answer, nu_F_on_grids, plan_from, scene_from
 
 
-def config_and_repeats(description: str, argv, repeats: int) -> tuple[dict, int]:
-    """(the configuration of ``--config``, ``--repeats``) of a benchmark's command line; a
-    repeat count below 1 exits 2 naming it."""
+def config_and_repeats(description: str, argv, repeats: int, *sections: str,
+                       out: bool = False):
+    """(the configuration of ``--config`` holding ``sections``, ``--repeats``) of a benchmark's
+    command line, and ``--out`` if ``out``; bad input exits 2 naming it (`arguments`)."""
     parser = argparse.ArgumentParser(description=description)
     parser.add_argument("--config", default="config/config.yaml")
-    parser.add_argument("--repeats", type=int, default=repeats)
+    parser.add_argument("--repeats", type=arguments.at_least(1), default=repeats)
+    if out:
+        parser.add_argument("--out")
     args = parser.parse_args(argv)
-    if args.repeats < 1:
-        parser.error(f"--repeats {args.repeats}: must be at least 1")
-    with open(args.config) as f:
-        return yaml.safe_load(f), args.repeats
+    cfg = arguments.config(parser, args.config, *sections)
+    if out:
+        return cfg, args.repeats, arguments.out(parser, args.out)
+    return cfg, args.repeats
 
 
 def median_time(fn, repeats: int, before=None) -> float:
@@ -51,14 +54,8 @@ def median_time(fn, repeats: int, before=None) -> float:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--config", default="config/config.yaml")
-    parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--out")
-    args = parser.parse_args(argv)
-    with open(args.config) as f:
-        cfg = yaml.safe_load(f)
-    r = args.repeats
+    cfg, r, out = config_and_repeats(__doc__, argv, 3, "membrane", "foundation", "stress",
+                                     out=True)  # fmt: skip
     rows = []
 
     def row(product, naive, shortcut, fast, slow):
@@ -200,8 +197,8 @@ def main(argv=None) -> int:
                  "skips or reuses": f"one job: {n9} scenes solved once for both figures",
                  "naive_s": float("nan"), "with_s": float("nan"), "saving": 2.0})  # fmt: skip
     table = pd.DataFrame(rows)
-    if args.out:
-        table.to_csv(args.out, index=False)
+    if out:
+        table.to_csv(out, index=False)
     print("| product | done naively | skips or reuses | naive (s) | with it (s) | saving |")
     print("|---|---|---|---|---|---|")
     for t in rows:

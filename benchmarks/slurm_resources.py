@@ -64,11 +64,19 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--benchmarks", type=Path, default=Path("logs/benchmarks"))
     parser.add_argument("--profile", type=Path, default=Path("profiles/slurm/config.yaml"))
     args = parser.parse_args(argv)
-    text = args.profile.read_text()
+    if not args.benchmarks.is_dir():
+        parser.exit(2, f"{parser.prog}: error: --benchmarks = '{args.benchmarks}': not a folder "
+                       "(a workflow run's logs/benchmarks)\n")  # fmt: skip
+    try:
+        text = args.profile.read_text()
+        profile = yaml.safe_load(text)
+        default = {k: profile["default-resources"][k] for k in ("runtime", "mem_mb")}
+    except (OSError, UnicodeDecodeError, yaml.YAMLError, TypeError, KeyError) as err:
+        parser.exit(2, f"{parser.prog}: error: --profile = '{args.profile}': not a Snakemake "
+                       f"profile with default-resources runtime and mem_mb "
+                       f"({type(err).__name__})\n")  # fmt: skip
     head = text.split(f"\n{SECTION}")[0].rstrip("\n")
-    profile = yaml.safe_load(text)
     before = profile.get("set-resources") or {}
-    default = {k: profile["default-resources"][k] for k in ("runtime", "mem_mb")}
     lines = [head, SECTION]
     for rule in rules():
         got = measured(args.benchmarks, rule)

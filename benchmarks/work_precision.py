@@ -41,12 +41,11 @@ import statistics
 import sys
 import time
 
+import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import numpy as np
 import pandas as pd
 
-from model.core import config as configuration
 from model.core.convergence import observed_order, richardson_error, richardson_limit
-from model.core.errors import ParameterError
 from model.core.fd import SPECTRAL
 from model.core.files import write_csv
 from model.membrane.estimates import error_order, richardson
@@ -226,13 +225,10 @@ def main(argv=None) -> int:
     parser.add_argument("--config", default="config/config.yaml")
     parser.add_argument("--out", required=True)
     args = parser.parse_args(argv)
+    cfg = arguments.config(parser, args.config, "work_precision", args.section)
+    arguments.out(parser, args.out)
     logging.basicConfig(level=logging.INFO, stream=sys.stderr,
                         format="%(asctime)s %(name)s: %(message)s", datefmt="%H:%M:%S")
-    try:
-        cfg = configuration.load(args.config)
-    except ParameterError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
     table = {"membrane": membrane, "foundation": foundation}[args.section](cfg)
     write_csv(table, args.out)
     return 0
