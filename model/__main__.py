@@ -225,6 +225,8 @@ def run_infer(args) -> int:
     resamples, seed = count("--resamples", args.resamples, 1), count("--seed", args.seed, 0)
     if args.json not in (None, "-"):
         writable(args.json, "--json")
+    if args.chart == "":
+        raise ParameterError("--chart = '': an empty path (the chart's folder, results/chart)")
     methods = ["capstan", "belt"]
     material = plan = None
     chart_dir = Path(args.chart) if args.chart else None

@@ -107,6 +107,8 @@ RAW_FILES = {  # id: (file text, the words the message must hold)
     "extra column": (RAW.replace("printed_mean_g", "printed_mean_g,note"), "note"),
     "text reading": (RAW.replace("51.0,54.0", "51.0,fifty"), "repeat_2"),
     "zero reading": (RAW.replace("51.0,54.0", "51.0,0"), "repeat_2"),
+    "reading below its mass": (RAW.replace("51.0,54.0", "51.0,29.0"),
+                               "repeat_2 = 29 g does not exceed applied_mass_g = 30 g"),
 }
 
 

@@ -120,6 +120,8 @@ BAD = {  # id: (the arguments changed, the words the one error line must hold)
     "unknown unit": (["--width", "3in"], "--width"),
     "degenerate surface": (["--curvature", "5cm"], "curvature c"),
     "NaN speed": (["--speed", "nan"], "--speed"),
+    "negative speed": (["--speed", "-0.02"], "speed V"),
+    "empty chart path": (["--chart", ""], "--chart = ''"),
 }
 
 
@@ -131,6 +133,12 @@ def with_option(argv: list[str], flag: str, values: list[str]) -> list[str]:
     while end + 1 < len(argv) and not argv[end + 1].startswith("--"):
         end += 1
     return [*argv[:at], flag, *values, *argv[end + 1:]]
+
+
+def test_an_empty_json_path_exits_2(capsys):
+    assert cli.main(["infer", *TABLE1_10G, "--json", ""]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--json = '': an empty path" in err, err
 
 
 @pytest.mark.parametrize("case", sorted(BAD))

@@ -79,7 +79,8 @@ class Measurement:
         if not require_finite("curvature c", self.c) < self.r0:
             raise ParameterError(f"curvature c = {self.c} m must be below r0 = {self.r0} m "
                                  "(the profile phi = r0 - c at the strip's edges must be > 0)")
-        require_finite("speed V", self.V)
+        if require_finite("speed V", self.V) < 0:
+            raise ParameterError(f"speed V = {self.V} m/s must be non-negative (a speed)")
         return self
 
     @property

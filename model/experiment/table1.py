@@ -32,7 +32,8 @@ def load_raw_table(path: str | Path) -> pd.DataFrame:
     applied mass, every reading a positive number (in g; the printed means are kept as text,
     so that their printed precision is known). ParameterError, naming the file, the line and
     the column, for anything else: a missing or extra column, a ragged row, no data row, a
-    non-numeric or non-positive reading, a repeated applied mass."""
+    non-numeric or non-positive reading, a repeated applied mass, a reading that does not
+    exceed its applied mass."""
     path = Path(path)
     if not path.is_file():
         raise ParameterError(f"experiment.raw_data: no such file {path}")
@@ -75,6 +76,15 @@ def load_raw_table(path: str | Path) -> pd.DataFrame:
             raw[column] = values
     if raw["applied_mass_g"].duplicated().any():
         raise ParameterError(f"{path}: applied_mass_g has repeated values")
+    for column in repeat_columns(raw):  # T_max > T_0, as `model.experiment.rig` asks
+        low = (raw[column] <= raw["applied_mass_g"]).to_numpy()
+        if low.any():
+            i = int(np.flatnonzero(low)[0])
+            raise ParameterError(
+                f"{path}, line {rows[i][0]}: {column} = {raw[column].iloc[i]:g} g does not "
+                f"exceed applied_mass_g = {raw['applied_mass_g'].iloc[i]:g} g: friction raises "
+                "the tension (the capstan coefficient would be negative)"
+            )
     return raw
 
 
