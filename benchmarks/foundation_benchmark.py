@@ -18,7 +18,6 @@
 (a count of 0 skips that part). The rules' ``python`` is the interpreter running this script.
 """
 
-import argparse
 import json
 import os
 import re
@@ -34,6 +33,7 @@ import pandas as pd
 
 import model.foundation.contact as contact
 import model.foundation.responses as responses
+from model.core.command_line import Parser
 from model.core.files import write_csv
 from model.core.products import compute
 from model.foundation.grid import numerics_shape
@@ -100,7 +100,7 @@ def snakemake_figures() -> None:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__)
+    parser = Parser(description=__doc__)
     parser.add_argument("--config", default="config/config.yaml")
     parser.add_argument("--out", required=True)
     parser.add_argument("--repeats", type=arguments.at_least(1), default=3)

@@ -13,7 +13,6 @@ solve.
 (n_x_contact x n_theta_contact, comma-separated; its order is taken in h_θ).
 """
 
-import argparse
 import logging
 import sys
 import time
@@ -23,6 +22,7 @@ import numpy as np
 
 from model.__main__ import guarded
 from model.core import config as configuration
+from model.core.command_line import Parser
 from model.core.convergence import observed_order, richardson_limit
 from model.core.errors import ParameterError
 from model.core.files import write_csv
@@ -55,7 +55,7 @@ def add_orders(table) -> None:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__)
+    parser = Parser(description=__doc__)
     parser.add_argument("--config", default="config/config.yaml", help="YAML or JSON")
     parser.add_argument("--grids", help="grids replacing foundation.grid_study: 10x30,20x60,...")
     parser.add_argument("--out", required=True)

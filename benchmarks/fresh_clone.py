@@ -18,7 +18,6 @@ median of several for a claim.
 
 from __future__ import annotations
 
-import argparse
 import os
 import re
 import shutil
@@ -30,6 +29,8 @@ from pathlib import Path
 
 import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import pandas as pd
+
+from model.core.command_line import Parser
 
 ROOT = Path(__file__).resolve().parents[1]
 FIGURES = [f"results/figure{n}.png" for n in range(3, 11)]
@@ -161,7 +162,7 @@ def measure(where: Path, env: dict, tier: bool) -> list[dict]:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = Parser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--commit", default="HEAD")
     parser.add_argument("--no-tier", dest="tier", action="store_false",
                         help='leave out the timing of bash scripts/test -m "not slow"')

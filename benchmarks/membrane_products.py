@@ -14,7 +14,6 @@ Run from the repository root with the environment of scripts/setup-env.
 
 from __future__ import annotations
 
-import argparse
 import shutil
 import statistics
 import subprocess
@@ -26,6 +25,8 @@ from pathlib import Path
 import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import pandas as pd
 import yaml
+
+from model.core.command_line import Parser
 
 ROOT = Path(__file__).resolve().parents[1]
 PRODUCTS = ("figure4", "figure5", "figure6", "figure7", "values", "sensitivity")
@@ -85,7 +86,7 @@ def run(scheme: str, numerics: dict | None, cores: int, index: int) -> dict:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = Parser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--repeats", type=arguments.at_least(1), default=3)
     parser.add_argument("--cores", type=arguments.at_least(1), default=2)
     parser.add_argument("--out", type=Path)

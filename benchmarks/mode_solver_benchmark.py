@@ -15,7 +15,6 @@ and the largest |fast − plain| over the largest |plain|.
         [--shapes 41x960x31,41x3840x31] [--theta-width W] [--repeats 3] [--out CSV]
 """
 
-import argparse
 import math
 import os
 import statistics
@@ -27,6 +26,7 @@ import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import numpy as np
 import pandas as pd
 
+from model.core.command_line import Parser
 from model.core.errors import ParameterError
 from model.core.theta_grid import theta_grid
 from model.foundation.contact_grid import SHELL_LAYERS, ContactGrid
@@ -63,7 +63,7 @@ def grid_of(text: str, theta_width: float | None):
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__)
+    parser = Parser(description=__doc__)
     parser.add_argument("--config", default="config/config.yaml")
     parser.add_argument("--shapes", default="41x960x31,41x3840x31")
     parser.add_argument("--theta-width", type=float, default=None)

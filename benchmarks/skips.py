@@ -9,7 +9,6 @@ A Markdown table goes to stdout (the README's "What each scene skips").
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import statistics
 import sys
@@ -18,6 +17,7 @@ import time
 import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import pandas as pd
 
+from model.core.command_line import Parser
 from model.foundation.contact import ContactSolver
 from model.foundation.forensics import surface_displacement
 from model.foundation.mode_responses import TruncatedModeSolver
@@ -30,7 +30,7 @@ def config_and_repeats(description: str, argv, repeats: int, *sections: str,
                        out: bool = False):
     """(the configuration of ``--config`` holding ``sections``, ``--repeats``) of a benchmark's
     command line, and ``--out`` if ``out``; bad input exits 2 naming it (`arguments`)."""
-    parser = argparse.ArgumentParser(description=description)
+    parser = Parser(description=description)
     parser.add_argument("--config", default="config/config.yaml")
     parser.add_argument("--repeats", type=arguments.at_least(1), default=repeats)
     if out:

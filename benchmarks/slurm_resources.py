@@ -26,6 +26,8 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
+from model.core.command_line import Parser
+
 RUNTIME_MARGIN = 3.0  # a cluster node may be slower than the machine measured, and shared
 MEMORY_MARGIN = 2.5  # Snakemake samples max_rss and misses short peaks: the grid study's
 # sampled 1.0-1.2 GB against a 2.2 GB peak (/usr/bin/time), the membrane stress suite's
@@ -59,7 +61,7 @@ def measured(directory: Path, rule: str) -> tuple[dict, str] | None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__,
+    parser = Parser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--benchmarks", type=Path, default=Path("logs/benchmarks"))
     parser.add_argument("--profile", type=Path, default=Path("profiles/slurm/config.yaml"))

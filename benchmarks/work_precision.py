@@ -45,6 +45,7 @@ import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import numpy as np
 import pandas as pd
 
+from model.core.command_line import Parser
 from model.core.convergence import observed_order, richardson_error, richardson_limit
 from model.core.fd import SPECTRAL
 from model.core.files import write_csv
@@ -219,7 +220,7 @@ def foundation(cfg: dict) -> pd.DataFrame:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__,
+    parser = Parser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("section", choices=["membrane", "foundation"])
     parser.add_argument("--config", default="config/config.yaml")

@@ -7,7 +7,6 @@ checks the front page and every notebook page and exits non-zero if a page reque
 outside file:// or localhost, shows unrendered math, or has an image that did not load.
 """
 
-import argparse
 import json
 import shutil
 import sys
@@ -16,6 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import urlparse
 
+from model.core.command_line import Parser
 from model.core.errors import ParameterError
 from model.core.files import writable
 
@@ -152,7 +152,7 @@ def screenshot(driver, page: Path, path: Path, width: int = 1400) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m docs.browser", description=__doc__)
+    parser = Parser(prog="python -m docs.browser", description=__doc__)
     parser.add_argument("site", type=Path)
     parser.add_argument("--screenshot", type=Path, help="PNG of the front page")
     args = parser.parse_args(argv)

@@ -9,7 +9,6 @@ paper/errata.md, the executed notebooks, the rule graph and the figures) and run
 it with docs/conf.py; warnings are errors.
 """
 
-import argparse
 import json
 import os
 import shutil
@@ -20,6 +19,7 @@ from pathlib import Path
 
 from docs.front_page import claims_table
 from docs.values import Results
+from model.core.command_line import Parser
 from model.core.errors import ParameterError
 from model.core.files import read_json_object, writable
 
@@ -47,7 +47,7 @@ def stage(src: Path, args) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m docs.build", description=__doc__)
+    parser = Parser(prog="python -m docs.build", description=__doc__)
     parser.add_argument("--results", default="results")
     parser.add_argument("--notebooks", default="results/notebooks")
     parser.add_argument("--rulegraph", default="results/rulegraph.svg")

@@ -6,13 +6,13 @@ error as a band; the nodes as markers), one panel per curvature c and arc of con
         [results/chart/arcNN.csv ...] --out results/chart/chart.png results/chart/chart.pdf
 """
 
-import argparse
 import sys
 
 import matplotlib.pyplot as plt
 import numpy as np
 
 from figures.common import check_targets, drawn, refused, save
+from model.core.command_line import Parser
 from model.core.errors import ModelError, ParameterError
 from model.core.files import read_table
 from model.membrane.chart import Chart, interpolate, read
@@ -64,7 +64,7 @@ def draw(charts: list[Chart]):
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(usage=__doc__)
+    parser = Parser(usage=__doc__)
     parser.add_argument("error", help="results/chart/interpolation_error.csv")
     parser.add_argument("charts", nargs="+", help="results/chart/arc<deg>.csv, one per arc")
     parser.add_argument("--out", nargs="+", required=True, help="PNG, PDF, ... to write")

@@ -4,7 +4,6 @@ output, PDFs without a creation date so that a rerun writes the same bytes), the
 job's configuration, and the drawing functions of the figures of one kind (ν_F curves per τ_max
 for Section 2.3; one panel per measure of a surface quantity for Section 3.3)."""
 
-import argparse
 import inspect
 import json
 import sys
@@ -17,6 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.backend_bases import FigureCanvasBase  # noqa: E402
 
+from model.core.command_line import Parser  # noqa: E402
 from model.core.errors import ParameterError  # noqa: E402
 from model.core.files import read_table, writable  # noqa: E402
 
@@ -51,7 +51,7 @@ def run(draw, argv: list[str] | None = None) -> int:
     """Command line of a figure module: draw the CSV into every output path; a ``draw`` of two
     arguments is given the scene of the data job's configuration (``--config``,
     results/config/<job>.json) too. Bad input: exit 2, one line naming it."""
-    parser = argparse.ArgumentParser(usage="python -m figures.NAME DATA.csv OUT.png [OUT.pdf ...]"
+    parser = Parser(usage="python -m figures.NAME DATA.csv OUT.png [OUT.pdf ...]"
                                      " [--config JOB.json]")  # fmt: skip
     parser.add_argument("source")
     parser.add_argument("targets", nargs="+")

@@ -32,6 +32,7 @@ import time
 from pathlib import Path
 
 from model.core import config as configuration
+from model.core.command_line import Parser
 from model.core.errors import ConvergenceError, InadmissibleScene, ParameterError
 from model.core.files import read_table, writable, write_csv, write_json
 from model.core.products import PRODUCTS, compute
@@ -41,7 +42,7 @@ log = logging.getLogger("model")
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m model", description=__doc__,
+    parser = Parser(prog="python -m model", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
     sub.add_parser("list", help="name every product")

@@ -46,10 +46,10 @@ SECTION_CODE["forensics_foundation"] = sorted({*SECTION_CODE["foundation"],
                                                "model/core/parallel.py"})  # fmt: skip
 
 
-# the model's input checks (`model.core.files`), imported by the figure scripts, the notebook
-# runner and the site's build
-INPUT_CHECKS = ["model/__init__.py", "model/core/__init__.py", "model/core/errors.py",
-                "model/core/files.py"]  # fmt: skip
+# the model's input checks and argument parser (`model.core.files`, `model.core.command_line`),
+# imported by the figure scripts, the notebook runner and the site's build
+INPUT_CHECKS = ["model/__init__.py", "model/core/__init__.py", "model/core/command_line.py",
+                "model/core/errors.py", "model/core/files.py"]  # fmt: skip
 
 
 def figure_code(name: str) -> list[str]:

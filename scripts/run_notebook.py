@@ -10,7 +10,6 @@ docs.notebook.workflow_config reads. A failing cell exits non-zero.
 The executed notebook (.ipynb) is what the documentation site renders.
 """
 
-import argparse
 import os
 import sys
 import time
@@ -23,6 +22,7 @@ from nbclient import NotebookClient
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 from docs.notebook import ENV  # noqa: E402
+from model.core.command_line import Parser  # noqa: E402
 from model.core.errors import ParameterError  # noqa: E402
 from model.core.files import read_json_object, writable  # noqa: E402
 
@@ -61,7 +61,7 @@ def checked(args) -> str | None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__)
+    parser = Parser(description=__doc__)
     parser.add_argument("notebook")
     parser.add_argument("--config", help="JSON file of the configuration sections it reads")
     parser.add_argument("--out", help="write the executed notebook (.ipynb) here")

@@ -10,6 +10,9 @@ from pathlib import Path
 import pytest
 
 from docs import browser, build
+from figures import figure4
+from figures.common import run
+from model import __main__ as cli
 
 ROOT = Path(__file__).parents[1]
 _spec = importlib.util.spec_from_file_location("run_notebook", ROOT / "scripts" / "run_notebook.py")
@@ -84,6 +87,11 @@ CASES = {  # id: (command, argv with {name} for inputs, the words the message mu
     "profile file": (slurm_resources.main, ["--benchmarks", "{dir}", "--profile",
                                             "{empty_json}"], "not a Snakemake profile"),
     "fresh clone commit": (fresh_clone.main, ["--commit", "no-such-commit"], "not a commit"),
+    "unknown product": (cli.main, ["run", "figure99", "--out", "{dir}/o.csv"],
+                        "argument name: invalid choice: 'figure99'"),
+    "missing option": (cli.main, ["infer", "--mass-g", "10"], "required: --width"),
+    "figure usage": (lambda argv: run(figure4.draw, argv), [],
+                     "the following arguments are required: source"),  # fmt: skip
 }
 
 
@@ -104,8 +112,6 @@ def test_bad_input_exits_2_in_one_line(case, inputs, capsys, monkeypatch):
     assert status(command, [a.format(**inputs) for a in argv]) == 2
     err = capsys.readouterr().err
     lines = err.splitlines()
-    if lines[0].startswith("usage:"):  # argparse: the usage, then one line naming the flag
-        lines = [line for line in lines if "error: " in line]
     assert len(lines) == 1 and "error: " in lines[0] and words in lines[0], err
     assert (Path(inputs["folder"]) / "keep").read_text() == "mine\n"
     assert not (Path(inputs["dir"]) / "site").exists()
