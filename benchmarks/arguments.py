@@ -1,14 +1,14 @@
 """The command-line arguments the benchmarks share, checked before any timing starts: a count
 (`at_least`), the configuration (`config`: `model.core.config.load` and the sections the
 benchmark reads) and an output path (`out`: `model.core.files.writable`). Bad input exits 2
-with one line naming the argument."""
+with one line naming the argument (`model.core.command_line.Parser.checked`)."""
 
 from __future__ import annotations
 
 import argparse
 
 from model.core import config as configuration
-from model.core.errors import ParameterError
+from model.core.command_line import Parser
 from model.core.files import writable
 
 
@@ -27,27 +27,18 @@ def at_least(least: int):
     return count
 
 
-def refuse(parser: argparse.ArgumentParser, err: ParameterError):
-    """Exit 2 with one line: the benchmark's name and ``err``."""
-    parser.exit(2, f"{parser.prog}: error: {err}\n")
-
-
-def config(parser: argparse.ArgumentParser, path: str, *sections: str) -> dict:
+def config(parser: Parser, path: str, *sections: str) -> dict:
     """The validated configuration at ``path`` holding ``sections`` (else exit 2)."""
-    try:
+
+    def load() -> dict:
         cfg = configuration.load(path)
         for section in sections:
             configuration.entry(cfg, section)
-    except ParameterError as err:
-        refuse(parser, err)
-    return cfg
+        return cfg
+
+    return parser.checked(load)
 
 
-def out(parser: argparse.ArgumentParser, path, flag: str = "--out"):
+def out(parser: Parser, path, flag: str = "--out"):
     """``path`` if a file can be written there (else exit 2); None stays None."""
-    if path is None:
-        return None
-    try:
-        return writable(path, flag)
-    except ParameterError as err:
-        refuse(parser, err)
+    return None if path is None else parser.checked(writable, path, flag)

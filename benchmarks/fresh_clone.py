@@ -173,8 +173,7 @@ def main(argv=None) -> int:
     found = subprocess.run(["git", "rev-parse", "--verify", "--quiet", f"{args.commit}^{{commit}}"],
                            cwd=ROOT, capture_output=True, text=True)  # fmt: skip
     if not args.commit or found.returncode != 0:
-        parser.exit(2, f"{parser.prog}: error: --commit = {args.commit!r}: not a commit of "
-                       "this repository\n")  # fmt: skip
+        parser.error(f"--commit = {args.commit!r}: not a commit of this repository")
     where = Path(tempfile.mkdtemp(prefix="fresh_clone_")) / "clone"
     subprocess.run(["git", "clone", "--quiet", "--no-hardlinks", str(ROOT), str(where)],
                    check=True)  # fmt: skip

@@ -73,10 +73,8 @@ def main(argv=None) -> int:
     cfg = arguments.config(parser, args.config, "foundation.scene")
     arguments.out(parser, args.out)
     scene = replace(Scene.from_config(cfg["foundation"]["scene"]), E_bar=1.0)
-    try:
-        shapes = [(text, *grid_of(text, args.theta_width)) for text in args.shapes.split(",")]
-    except ParameterError as err:
-        arguments.refuse(parser, err)
+    shapes = parser.checked(lambda: [(text, *grid_of(text, args.theta_width))
+                                     for text in args.shapes.split(",")])  # fmt: skip
     table = []
     for text, shape, theta in shapes:
         grid = ContactGrid(scene, shape, (1.0, 1.0), theta)

@@ -67,16 +67,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--profile", type=Path, default=Path("profiles/slurm/config.yaml"))
     args = parser.parse_args(argv)
     if not args.benchmarks.is_dir():
-        parser.exit(2, f"{parser.prog}: error: --benchmarks = '{args.benchmarks}': not a folder "
-                       "(a workflow run's logs/benchmarks)\n")  # fmt: skip
+        parser.error(f"--benchmarks = '{args.benchmarks}': not a folder (a workflow run's "
+                     "logs/benchmarks)")  # fmt: skip
     try:
         text = args.profile.read_text()
         profile = yaml.safe_load(text)
         default = {k: profile["default-resources"][k] for k in ("runtime", "mem_mb")}
     except (OSError, UnicodeDecodeError, yaml.YAMLError, TypeError, KeyError) as err:
-        parser.exit(2, f"{parser.prog}: error: --profile = '{args.profile}': not a Snakemake "
-                       f"profile with default-resources runtime and mem_mb "
-                       f"({type(err).__name__})\n")  # fmt: skip
+        parser.error(f"--profile = '{args.profile}': not a Snakemake profile with "
+                     f"default-resources runtime and mem_mb ({type(err).__name__})")  # fmt: skip
     head = text.split(f"\n{SECTION}")[0].rstrip("\n")
     before = profile.get("set-resources") or {}
     lines = [head, SECTION]

@@ -16,7 +16,6 @@ from pathlib import Path
 from urllib.parse import urlparse
 
 from model.core.command_line import Parser
-from model.core.errors import ParameterError
 from model.core.files import writable
 
 # Chromium on a machine without a network: no background or component traffic, no sandbox
@@ -156,16 +155,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("site", type=Path)
     parser.add_argument("--screenshot", type=Path, help="PNG of the front page")
     args = parser.parse_args(argv)
-    try:
-        if not (args.site / "index.html").is_file():
-            raise ParameterError(f"SITE = {str(args.site)!r}: no index.html (not a built site)")
-        if args.screenshot:
-            if args.screenshot.suffix.lower() != ".png":
-                raise ParameterError(f"--screenshot = {str(args.screenshot)!r}: not a .png")
-            writable(args.screenshot, "--screenshot")
-    except ParameterError as err:
-        print(f"[docs.browser] error: {err}", file=sys.stderr)
-        return 2
+    if not (args.site / "index.html").is_file():
+        parser.error(f"SITE = {str(args.site)!r}: no index.html (not a built site)")
+    if args.screenshot:
+        if args.screenshot.suffix.lower() != ".png":
+            parser.error(f"--screenshot = {str(args.screenshot)!r}: not a .png")
+        parser.checked(writable, args.screenshot, "--screenshot")
     pages = [args.site / "index.html", *sorted(args.site.glob("[0-9][0-9]_*.html"))]
     failed = False
     with tempfile.TemporaryDirectory(prefix="chromium-") as profile:

@@ -57,13 +57,9 @@ def main(argv: list[str] | None = None) -> int:
                         help="JSON: page name -> the results files it reads")
     parser.add_argument("--out", default="results/site")
     args = parser.parse_args(argv)
-    try:
-        config, pages = checked(args)
-        with tempfile.TemporaryDirectory(prefix="site-") as tmp:
-            return build(args, config, pages, Path(tmp))
-    except ParameterError as err:
-        print(f"[docs.build] error: {err}", file=sys.stderr)
-        return 2
+    config, pages = parser.checked(checked, args)
+    with tempfile.TemporaryDirectory(prefix="site-") as tmp:
+        return parser.checked(build, args, config, pages, Path(tmp))
 
 
 def checked(args) -> tuple[dict, dict]:

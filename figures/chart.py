@@ -11,7 +11,7 @@ import sys
 import matplotlib.pyplot as plt
 import numpy as np
 
-from figures.common import check_targets, drawn, refused, save
+from figures.common import check_targets, drawn, save
 from model.core.command_line import Parser
 from model.core.errors import ModelError, ParameterError
 from model.core.files import read_table
@@ -68,7 +68,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("error", help="results/chart/interpolation_error.csv")
     parser.add_argument("charts", nargs="+", help="results/chart/arc<deg>.csv, one per arc")
     parser.add_argument("--out", nargs="+", required=True, help="PNG, PDF, ... to write")
-    return refused(draw_and_save, parser.parse_args(argv))
+    return parser.checked(draw_and_save, parser.parse_args(argv))
 
 
 def draw_and_save(args) -> int:

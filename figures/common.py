@@ -5,8 +5,6 @@ job's configuration, and the drawing functions of the figures of one kind (ν_F 
 for Section 2.3; one panel per measure of a surface quantity for Section 3.3)."""
 
 import inspect
-import json
-import sys
 from pathlib import Path
 
 import matplotlib
@@ -18,7 +16,7 @@ from matplotlib.backend_bases import FigureCanvasBase  # noqa: E402
 
 from model.core.command_line import Parser  # noqa: E402
 from model.core.errors import ParameterError  # noqa: E402
-from model.core.files import read_table, writable  # noqa: E402
+from model.core.files import read_json_object, read_table, writable  # noqa: E402
 
 plt.rcParams.update(
     {
@@ -57,7 +55,7 @@ def run(draw, argv: list[str] | None = None) -> int:
     parser.add_argument("targets", nargs="+")
     parser.add_argument("--config", help="the data job's configuration (its scene: the title)")
     args = parser.parse_args(argv)
-    return refused(draw_and_save, draw, args)
+    return parser.checked(draw_and_save, draw, args)
 
 
 def draw_and_save(draw, args) -> int:
@@ -77,16 +75,6 @@ def draw_and_save(draw, args) -> int:
     return 0
 
 
-def refused(function, *args) -> int:
-    """``function(*args)``'s status, or 2 with one line on standard error if it refused its
-    input (`ParameterError`)."""
-    try:
-        return function(*args)
-    except ParameterError as err:
-        print(f"[figures] error: {err}", file=sys.stderr)
-        return 2
-
-
 def check_targets(paths: list[str]) -> None:
     """Every output path is writable, in a format matplotlib writes (refused before any
     drawing)."""
@@ -100,16 +88,8 @@ def check_targets(paths: list[str]) -> None:
 
 def read_scene(path: str) -> dict:
     """The scene of a data job's configuration (results/config/<job>.json)."""
-    try:
-        with open(path) as f:
-            sections = json.load(f)
-    except FileNotFoundError:
-        raise ParameterError(f"--config = {path!r}: no such file") from None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-        raise ParameterError(f"--config = {path!r}: not JSON ({type(err).__name__})") \
-            from None  # fmt: skip
-    scenes = [s["scene"] for s in sections.values() if isinstance(s, dict) and "scene" in s] \
-        if isinstance(sections, dict) else []
+    sections = read_json_object(path, "--config").values()
+    scenes = [s["scene"] for s in sections if isinstance(s, dict) and "scene" in s]
     if not scenes or not isinstance(scenes[0], dict):
         raise ParameterError(f"--config = {path!r}: no section with a scene")
     return scenes[0]

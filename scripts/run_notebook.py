@@ -66,11 +66,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--config", help="JSON file of the configuration sections it reads")
     parser.add_argument("--out", help="write the executed notebook (.ipynb) here")
     args = parser.parse_args(argv)
-    try:
-        config_json = checked(args)
-    except ParameterError as err:
-        print(f"[run_notebook] error: {err}", file=sys.stderr)
-        return 2
+    config_json = parser.checked(checked, args)
     start = time.perf_counter()
     notebook = execute(args.notebook, config_json=config_json)
     print(f"executed {args.notebook} in {time.perf_counter() - start:.1f} s", file=sys.stderr)

@@ -97,6 +97,13 @@ def figure4_args(tmp_path, **changes) -> list[str]:
                                             if args["--config"] else [])  # fmt: skip
 
 
+def refused(draw, argv) -> bool:
+    """Whether `run` exited 2 on ``argv`` (`model.core.command_line.Parser.checked`)."""
+    with pytest.raises(SystemExit) as exit_:
+        run(draw, argv)
+    return exit_.value.code == 2
+
+
 @pytest.mark.parametrize(("changes", "named"), [
     ({"source": "missing.csv"}, "DATA.csv = 'missing.csv': no such file"),
     ({"source": str(REFERENCE)}, "not a CSV table"),
@@ -110,9 +117,9 @@ def figure4_args(tmp_path, **changes) -> list[str]:
 def test_bad_input_is_refused_in_one_line_naming_it(changes, named, tmp_path, capsys):
     """Exit 2 and one line on standard error naming the argument; nothing written."""
     module = importlib.import_module("figures.figure4")
-    assert run(module.draw, figure4_args(tmp_path, **changes)) == 2
+    assert refused(module.draw, figure4_args(tmp_path, **changes))
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("[figures] error: ") and named in err, err
+    assert err.count("\n") == 1 and ": error: " in err and named in err, err
     assert not (tmp_path / "f.png").exists()
 
 
@@ -120,12 +127,12 @@ def test_empty_table_and_unwanted_scene_are_refused(tmp_path, capsys):
     module = importlib.import_module("figures.figure3")
     header = tmp_path / "header.csv"
     header.write_text((REFERENCE / "figure3.csv").read_text().splitlines()[0] + "\n")
-    assert run(module.draw, [str(header), str(tmp_path / "f.png")]) == 2
+    assert refused(module.draw, [str(header), str(tmp_path / "f.png")])
     assert "no rows" in capsys.readouterr().err
     cfg = tmp_path / "job.json"
     cfg.write_text(json.dumps({"membrane": {"scene": scene("membrane")}}))
-    assert run(module.draw, [str(REFERENCE / "figure3.csv"), str(tmp_path / "f.png"),
-                             "--config", str(cfg)]) == 2  # fmt: skip
+    assert refused(module.draw, [str(REFERENCE / "figure3.csv"), str(tmp_path / "f.png"),
+                                 "--config", str(cfg)])  # fmt: skip
     assert "this figure takes no scene" in capsys.readouterr().err
 
 
@@ -135,4 +142,4 @@ def test_the_command_exits_2_without_a_traceback(tmp_path):
                            "--out", str(tmp_path / "chart.png")], cwd=ROOT,
                           capture_output=True, text=True)  # fmt: skip
     assert done.returncode == 2
-    assert done.stderr == "[figures] error: ERROR.csv = 'missing.csv': no such file\n"
+    assert done.stderr == "chart.py: error: ERROR.csv = 'missing.csv': no such file\n"
