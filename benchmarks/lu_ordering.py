@@ -30,7 +30,7 @@ from forensic_numerics import second_order  # benchmarks/ (this directory is on 
 from skips import config_and_repeats, median_time
 
 from model.membrane import forensics, grid, solver
-from model.membrane.products import plan_from, scene_from
+from model.membrane.grid_sequence import plan_from, scene_from
 from model.membrane.solver import MembraneProblem
 
 

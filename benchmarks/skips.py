@@ -23,7 +23,7 @@ from model.foundation.forensics import surface_displacement
 from model.foundation.mode_responses import TruncatedModeSolver
 from model.foundation.products import measures, numerics, scenes
 from model.foundation.responses import _unit_responses
-from model.membrane.products import answer, nu_F_on_grids, plan_from, scene_from
+from model.membrane.grid_sequence import nu_F_estimate, nu_F_on_grids, plan_from, scene_from
 
 
 def config_and_repeats(description: str, argv, repeats: int, *sections: str,
@@ -68,7 +68,8 @@ def main(argv=None) -> int:
     two_d = dataclasses.replace(plan, belt_at_c0=False)
     row("Figures 4, 5, sensitivity (c = 0)", "the 2-D solve on the grid sequence",
         "the belt equation (exact at c = 0)",
-        median_time(lambda: answer(base, plan), r), median_time(lambda: answer(base, two_d), r))
+        median_time(lambda: nu_F_estimate(base, plan), r),
+        median_time(lambda: nu_F_estimate(base, two_d), r))
     barrel = scene_from(cfg, tau_max=2.0, c=0.1)
     full = dataclasses.replace(plan, numerics=dataclasses.replace(plan.numerics, symmetric=False))
     row("Figures 6, 7", "the full width", "half the width by the symmetry x1 -> l - x1",

@@ -50,7 +50,7 @@ from model.core.convergence import observed_order, richardson_error, richardson_
 from model.core.fd import SPECTRAL
 from model.core.files import write_csv
 from model.membrane.estimates import error_order, richardson
-from model.membrane.products import scene_from
+from model.membrane.grid_sequence import scene_from
 from model.membrane.scene import Numerics
 from model.membrane.solver import solve
 

@@ -12,7 +12,7 @@ in common (e.g. Figures 9 and 10 solve the same scenes;
 file is written. ``python -m model list`` names every product and the config entries it reads;
 ``python -m model json IN.csv OUT.json`` rewrites a product's CSV as one JSON object keyed by
 its first column (results/values.json). ``python -m model infer ...`` gives the coefficient of
-friction one rig measurement implies (`model.experiment.infer`; ``python -m model infer -h``).
+friction one rig measurement implies (`model.experiment.inference`; ``python -m model infer -h``).
 The ``chart-*`` commands make the correction chart (`model.membrane.chart`) in chunks, one
 workflow job each: the product ``chart/nodes`` is their merged tables in one piece,
 ``chart/interpolation_error`` the error table on them.
@@ -199,7 +199,8 @@ def run_infer(args) -> int:
 
     from model.core.validation import require_finite as number
     from model.core.validation import require_in_open_interval
-    from model.experiment import infer, rig
+    from model.experiment import inference as infer
+    from model.experiment import rig
 
     def count(flag, text, least):
         if not (text.strip().isdigit() and int(text) >= least):
@@ -232,7 +233,7 @@ def run_infer(args) -> int:
     material = plan = None
     chart_dir = Path(args.chart) if args.chart else None
     if args.force_2d or measurement.c != 0 or chart_dir:
-        from model.membrane.products import plan_from
+        from model.membrane.grid_sequence import plan_from
 
         config = configuration.load(args.config)
         configuration.entry(config, "membrane.numerics")

@@ -65,7 +65,7 @@ from myst_nb import glue  # noqa: E402
 
 from docs.notebook import config_source, glue_figure, workflow_config  # noqa: E402
 from model.membrane.belt import belt_nu_F, capstan_nu_F  # noqa: E402
-from model.membrane.products import Plan, nu_F_on_grids  # noqa: E402
+from model.membrane.grid_sequence import Plan, nu_F_on_grids  # noqa: E402
 from model.membrane.scene import Numerics, Scene  # noqa: E402
 from model.membrane.solver import solve  # noqa: E402
 
@@ -141,8 +141,8 @@ for label, sc, num, grids in (
     ("law (8), c = 0", scene, Numerics(friction="law8"), ((9, 13), (17, 25), (33, 49))),
 ):
     r = nu_F_on_grids(sc, Plan(num, grids, False, 0.0, 0, 0.1, 0.05))
-    print(f"{label:18s}", " ".join(f"{v:.7f}" for v in r.values),
-          f"| error {r.nu_F_error:.1e}, order {r.order:.2f}, asymptotic {r.asymptotic}")
+    print(f"{label:18s}", " ".join(f"{v:.7f}" for v in r.grid_values),
+          f"| error {r.error:.1e}, order {r.observed_order:.2f}, asymptotic {r.asymptotic}")
 print(f"belt: {belt:.7f}")
 
 # %% [markdown]

@@ -58,7 +58,7 @@ rule membrane_data:
 for _prefix, _rule in CURVATURE_JOBS.items():
 
     rule:
-        # Figures 7 and 6 in one process (model.membrane.products.remembered)
+        # Figures 7 and 6 in one process: one scan (model.membrane.products.curvature_scan)
         name:
             _rule
         input:

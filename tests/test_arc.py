@@ -12,7 +12,7 @@ import sympy as sp
 from derivations import belt as dbelt
 from model.core.errors import ParameterError
 from model.membrane.belt import belt_nu_F, capstan_nu_F
-from model.membrane.products import nu_F_on_grids, plan_from, scene_from
+from model.membrane.grid_sequence import nu_F_on_grids, plan_from, scene_from
 from model.membrane.scene import Numerics, Scene
 from model.membrane.solver import MembraneProblem
 from tests.conftest import load_config
@@ -42,8 +42,8 @@ def test_belt_equation_is_the_2d_model_at_c0(arc):
     scene = scene_from(config, arc=arc)
     r = nu_F_on_grids(scene, plan)
     belt = belt_nu_F(scene.tau_max, scene.tau0, scene.r0, scene.rho, scene.g, scene.V, arc)
-    assert abs(r.nu_F - belt) <= r.nu_F_error
-    assert r.nu_F < capstan_nu_F(scene.tau_max, scene.tau0, arc)  # the weight lowers it
+    assert abs(r.value - belt) <= r.error
+    assert r.value < capstan_nu_F(scene.tau_max, scene.tau0, arc)  # the weight lowers it
 
 
 @pytest.mark.parametrize("arc", (0.0, -0.1, 3.2, math.inf))

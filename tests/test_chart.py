@@ -20,7 +20,7 @@ from model.core.errors import InadmissibleScene, ParameterError
 from model.core.products import compute
 from model.membrane import chart
 from model.membrane.belt import belt_nu_F
-from model.membrane.products import answer
+from model.membrane.grid_sequence import nu_F_estimate
 
 ARC = 90.0
 REFERENCE = Path(__file__).parent / "reference" / "chart"
@@ -58,7 +58,7 @@ def test_interpolation_is_within_its_stated_error_off_the_nodes(cfg, nodes, stat
     for R, beta, c in PROBES:
         value, error = chart.interpolate(table, R, beta, c)
         scene = chart.chart_scene(R, beta, c, math.radians(ARC), cfg)
-        direct = answer(scene, chart.chart_plan(cfg)).nu_F / chart.mu_capstan(R, ARC)
+        direct = nu_F_estimate(scene, chart.chart_plan(cfg)).value / chart.mu_capstan(R, ARC)
         assert abs(value - direct) <= error, (R, beta, c, value, direct, error)
         distance = (np.log(nodes["ratio"] / R) ** 2 + (nodes["beta"] - beta) ** 2
                     + (nodes["c"] - c) ** 2)  # fmt: skip
@@ -199,7 +199,7 @@ def test_a_holdout_on_a_node_or_outside_the_chart_is_refused(cfg, nodes, holdout
 def test_infer_reads_the_chart_within_its_stated_error(cfg, nodes, stated, tmp_path):
     """`infer`'s membrane method on the chart (results/chart/ as written) against its direct
     solve, for a rig measurement inside the chart: R = 1.5, β = 0.05, c/r0 = 0.05."""
-    from model.experiment.infer import infer
+    from model.experiment.inference import infer
     from model.experiment.rig import G_N, Measurement, gram_force
 
     nodes.to_csv(tmp_path / f"arc{chart.arc_name(ARC)}.csv", index=False)

@@ -1,4 +1,4 @@
-"""`python -m model infer` and `model.experiment.infer`: ν_F of a rig measurement by the capstan
+"""`python -m model infer` and `model.experiment.inference`: ν_F of a rig measurement by the capstan
 equation (1), the belt equation with the fabric's weight and the membrane model; its
 invariances (forces and density scaled together, units), the capstan limit, bad input, the
 JSON output and the seeded bootstrap."""
@@ -11,11 +11,11 @@ from small_config import small_config
 
 from model import __main__ as cli
 from model.core.errors import ParameterError
-from model.experiment.infer import infer
+from model.experiment.inference import infer
 from model.experiment.rig import G_N, Measurement, gram_force
 from model.experiment.table1 import load_raw_table, repeat_columns
 from model.membrane.belt import belt_nu_F, capstan_nu_F
-from model.membrane.products import plan_from
+from model.membrane.grid_sequence import plan_from
 
 TABLE1_ARC = 127 * math.pi / 360
 ARCS = (math.pi / 4, TABLE1_ARC, math.pi / 2, 3 * math.pi / 4, math.pi)

@@ -1,5 +1,6 @@
-"""The Section 2.3 products' numerics (model.membrane.products): the plan from the config, the
-belt shortcut, Richardson and the asymptotic flag, refinement, variants."""
+"""The Section 2.3 products' numerics (model.membrane.grid_sequence, model.membrane.products):
+the plan from the config, the belt shortcut, Richardson and the asymptotic flag, refinement,
+variants, Figures 6 and 7 as one scan."""
 
 import copy
 import warnings
@@ -12,7 +13,8 @@ from model.core.errors import ConvergenceError, ParameterError
 from model.core.products import compute
 from model.membrane.belt import belt_nu_F
 from model.membrane.estimates import in_asymptotic_range, richardson
-from model.membrane.products import Plan, answer, nu_F_on_grids, plan_from, variant_config
+from model.membrane.grid_sequence import Plan, nu_F_estimate, nu_F_on_grids, plan_from
+from model.membrane.products import variant_config
 from model.membrane.scene import Numerics, Scene
 
 warnings.filterwarnings("ignore", category=RuntimeWarning)
@@ -41,7 +43,7 @@ def test_the_error_is_never_below_the_newton_tolerance():
     is the Newton tolerance each value is converged to."""
     plan = Plan(Numerics(), ((7, 5), (13, 9), (25, 17)), False, 0.0, 0, 0.1, 0.05)
     r = nu_F_on_grids(Scene(tau_max=1.0001, rho=0.0, V=0.0), plan)
-    assert np.ptp(r.values) < 1e-11 and r.nu_F_error == plan.numerics.newton_tol
+    assert np.ptp(r.grid_values) < 1e-11 and r.error == plan.numerics.newton_tol
 
 
 def test_a_newton_failure_names_the_scene_and_the_grid():
@@ -63,8 +65,8 @@ def test_sign_change_is_flagged_with_the_largest_difference_as_error():
 def test_belt_answers_only_c0_scenes_of_the_kinetic_derived_reading():
     plan = plan_from(CONFIG)
     scene = Scene()
-    r = answer(scene, plan)
-    assert r.method == "belt" and r.nu_F == belt_nu_F(1.5, rho=0.01, V=0.01)
+    r = nu_F_estimate(scene, plan)
+    assert r.method == "belt" and r.value == belt_nu_F(1.5, rho=0.01, V=0.01)
     for p in (plan_from(variant_config(CONFIG, "law8")),
               plan_from(variant_config(CONFIG, "printed"))):
         assert not p.uses_belt(scene)
@@ -76,9 +78,9 @@ def test_refinement_adds_a_grid_when_the_error_exceeds_the_target():
     grids = ((17, 7), (33, 13), (65, 25))
     scene = Scene(tau_max=2.0, c=0.1)
     r = nu_F_on_grids(scene, Plan(Numerics(), grids, False, 1e-5, 1, 0.1, 0.05))
-    assert r.grids == grids + ((129, 49),) and len(r.values) == 4
+    assert r.grids == grids + ((129, 49),) and len(r.grid_values) == 4
     plain = nu_F_on_grids(scene, Plan(Numerics(), grids, False, 1e-5, 0, 0.1, 0.05))
-    assert plain.grids == grids and plain.values == r.values[:3]
+    assert plain.grids == grids and plain.grid_values == r.grid_values[:3]
 
 
 def test_variant_config_merges_numerics_only():
@@ -105,12 +107,12 @@ def test_bad_product_numerics_raise_before_any_solve(numerics, message, monkeypa
     """Every bad grid sequence or setting is a ParameterError naming it, before any solve:
     too few grids, sequences that do not halve the spacing (equal, decreasing, a fraction of
     a node), a negative or NaN target, no Newton iteration."""
-    import model.membrane.products as products
+    import model.membrane.grid_sequence as grid_sequence
 
     def refuse(*args, **kwargs):
         raise AssertionError("a solve was started before the parameters were checked")
 
-    monkeypatch.setattr(products, "solve", refuse)
+    monkeypatch.setattr(grid_sequence, "solve", refuse)
     cfg = copy.deepcopy(CONFIG)
     cfg["membrane"]["numerics"].update(numerics)
     cfg["membrane"]["figure6"] = {"tau_max": [1.5], "c_over_40": [1]}
@@ -118,25 +120,44 @@ def test_bad_product_numerics_raise_before_any_solve(numerics, message, monkeypa
         compute("figure6", cfg)
 
 
-def test_figure6_reuses_figure7s_solves_in_one_process(monkeypatch):
-    """The workflow computes Figures 7 and 6 in one job: each shared scene is solved once (its
-    row is Figure 7's, to the bit), and a separate run agrees to the Newton tolerance."""
+def test_figures_6_and_7_are_one_scan_whatever_the_order(monkeypatch):
+    """The workflow computes Figures 7 and 6 in one job: their shared scenes are solved once,
+    and each figure's rows are the one scan's, to the bit, whichever figure is computed first
+    and whether or not the other is (no value depends on the order of the scans)."""
     from small_config import small_config
 
+    import model.membrane.grid_sequence as grid_sequence
     import model.membrane.products as products
 
     cfg = small_config()
     cfg["membrane"]["figure7"] = {"tau_max": [1.5], "c_over_40": [-1, 1, 2]}
-    cfg["membrane"]["figure6"] = {"tau_max": [1.5], "c_over_40": [1, 2]}
-    monkeypatch.setattr(products, "_ANSWERED", {})
-    separate = compute("figure6", cfg)
-    monkeypatch.setattr(products, "_ANSWERED", {})
+    cfg["membrane"]["figure6"] = {"tau_max": [1.5], "c_over_40": [1, 2, 3]}
     calls = []
-    original = products.answer
-    monkeypatch.setattr(products, "answer", lambda *a, **k: calls.append(a[0]) or original(*a, **k))
-    fig7 = compute("figure7", cfg)
-    fig6 = compute("figure6", cfg)
-    assert len(calls) == 3  # Figure 6 solved nothing
-    shared = fig7[fig7["c"] > 0].reset_index(drop=True)
-    assert (fig6["nu_F"] == shared["nu_F"]).all()
-    assert np.allclose(fig6["nu_F"], separate["nu_F"], rtol=0, atol=1e-10)
+    original = grid_sequence.nu_F_on_grids
+    monkeypatch.setattr(grid_sequence, "nu_F_on_grids",
+                        lambda *a, **k: calls.append(a[0]) or original(*a, **k))
+    products._curvature_table.cache_clear()
+    six_first = compute("figure6", cfg), compute("figure7", cfg)
+    assert len(calls) == 4  # -1, 1, 2 (Figure 7's), then 3 (Figure 6's own), each once
+    products._curvature_table.cache_clear()
+    seven_first = compute("figure7", cfg), compute("figure6", cfg)
+    products._curvature_table.cache_clear()
+    assert six_first[0].equals(seven_first[1]) and six_first[1].equals(seven_first[0])
+    assert list(six_first[0]["c"]) == [0.025, 0.05, 0.075]
+    assert six_first[0].iloc[:2].reset_index(drop=True).equals(
+        six_first[1].iloc[1:].reset_index(drop=True))
+
+
+def test_a_scene_met_twice_in_a_scan_is_solved_once(monkeypatch):
+    """The sensitivity scan meets the baseline once per parameter: solved once, one row each."""
+    import model.membrane.products as products
+
+    calls = []
+    original = products.nu_F_estimate
+    monkeypatch.setattr(products, "nu_F_estimate",
+                        lambda *a, **k: calls.append(a[0]) or original(*a, **k))
+    cfg = copy.deepcopy(CONFIG)
+    cfg["membrane"]["sensitivity"] = {"nu": [0.25], "E": [1000.0], "V": [0.01, 0.1]}
+    table = compute("sensitivity", cfg)
+    assert len(table) == 4 and len(calls) == 2
+    assert table["nu_F"].iloc[0] == table["nu_F"].iloc[1] == table["nu_F"].iloc[2]

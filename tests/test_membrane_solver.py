@@ -236,11 +236,11 @@ def test_belt_equation_answers_c0_scenes_within_the_2d_error(tau_max, rho, nu, V
     grid sequence agrees with the belt equation to well below the 1e-4 target and to within
     its own Richardson error estimate (measured: the extrapolated 2-D value matches to 2e-7;
     u¹ = x¹ f(x²) makes x¹ non-trivial, so the grid refines both directions)."""
-    from model.membrane.products import Plan, nu_F_on_grids
+    from model.membrane.grid_sequence import Plan, nu_F_on_grids
 
     scene = replace(BASE, tau_max=tau_max, rho=rho, nu=nu, V=V)
     plan = Plan(Numerics(n1=17, n2=25), ((17, 25), (33, 49), (65, 97)), False, 0.0, 0, 0.1, 0.05)
     r = nu_F_on_grids(scene, plan)
     belt = belt_nu_F(tau_max, rho=rho, V=V, g=9.81)
-    assert abs(r.nu_F - belt) < 2e-5
-    assert abs(r.nu_F - belt) <= r.nu_F_error, (r.values, belt)
+    assert abs(r.value - belt) < 2e-5
+    assert abs(r.value - belt) <= r.error, (r.grid_values, belt)

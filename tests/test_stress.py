@@ -108,8 +108,8 @@ def test_a_traceback_is_recorded_as_such(monkeypatch):
 
 
 def test_a_result_off_the_belt_equation_fails_its_check(monkeypatch):
-    real = membrane_stress.belt_of
-    monkeypatch.setattr(membrane_stress, "belt_of", lambda scene: real(scene) + 1e-3)
+    real = membrane_stress.nu_F_by_belt
+    monkeypatch.setattr(membrane_stress, "nu_F_by_belt", lambda scene: real(scene) + 1e-3)
     t = membrane_stress.membrane(small_membrane(tau_max=[1.5]))
     assert list(t["outcome"]) == ["failed_check"] and t["message"][0].startswith("belt:")
 

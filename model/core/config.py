@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import math
 from functools import cache
+from importlib.resources import files
 from pathlib import Path
 
 import jsonschema
@@ -16,12 +17,32 @@ import yaml
 
 from model.core.errors import ParameterError
 
-SCHEMA = Path(__file__).resolve().parents[2] / "config" / "schema.yaml"
+# The project's files the package ships (model/resources/, links to the repository's files,
+# which setuptools packages as copies): found where the package is installed.
+CONFIG = "config/config.yaml"
+SCHEMA = "config/schema.yaml"
+SHIPPED = (CONFIG, SCHEMA, "data/table1_raw.csv")
+
+
+def shipped(name: str) -> Path:
+    """The installed package's copy of the repository file ``name`` (one of `SHIPPED`)."""
+    if name not in SHIPPED:
+        raise ValueError(f"the package ships {', '.join(SHIPPED)}, not {name}")
+    return Path(str(files("model").joinpath("resources", name)))
+
+
+def data_file(path: str | Path) -> Path:
+    """The data file a configuration names (e.g. ``experiment.raw_data``): ``path`` (relative
+    to the working directory) if it exists or the package does not ship it, else the
+    package's copy (`shipped`), so the configuration the package ships works anywhere."""
+    if not Path(path).exists() and Path(path).as_posix() in SHIPPED:
+        return shipped(Path(path).as_posix())
+    return Path(path)
 
 
 @cache
 def _validator() -> jsonschema.protocols.Validator:
-    with open(SCHEMA) as f:
+    with open(shipped(SCHEMA)) as f:
         schema = yaml.safe_load(f)
     cls = jsonschema.validators.validator_for(schema)
     cls.check_schema(schema)
@@ -58,7 +79,10 @@ def check_finite(value, path=()):
 
 def load(path: str | Path | None = None, text: str | None = None) -> dict:
     """The validated configuration from a YAML file ``path``, a JSON file (``.json``), or the
-    JSON ``text``."""
+    JSON ``text``; neither: the configuration the package ships (`shipped`: in the
+    repository, config/config.yaml)."""
+    if path is None and text is None:
+        path = shipped(CONFIG)
     try:
         if text is not None:
             config = json.loads(text)

@@ -17,6 +17,8 @@ from model.core.config import entry, validate
 
 MEMBRANE_SCAN = ("membrane.scene", "membrane.numerics")
 FOUNDATION_SCAN = ("foundation.scene", "foundation.numerics", "foundation.fields_dir")
+# Figures 6 and 7 are one scan (`model.membrane.products.curvature_scan`)
+CURVATURE = ("membrane.figure6", "membrane.figure7")
 
 
 @dataclass(frozen=True)
@@ -51,8 +53,11 @@ PRODUCTS = {
                 "experiment.contact_angle_deg")),
         Product("table1_extended", "model.experiment.extended:table1_extended", (
                 "experiment.raw_data", "experiment.contact_angle_deg", "experiment.extended")),
-        *[Product(name, f"model.membrane.products:{name}", (*MEMBRANE_SCAN, f"membrane.{name}"))
-          for name in ("figure4", "figure5", "figure6", "figure7", "sensitivity")],
+        *[Product(name, f"model.membrane.products:{name}", (*MEMBRANE_SCAN, *reads))
+          for name, reads in (("figure4", ("membrane.figure4",)),
+                              ("figure5", ("membrane.figure5",)),
+                              ("figure6", CURVATURE), ("figure7", CURVATURE),
+                              ("sensitivity", ("membrane.sensitivity",)))],
         Product("values", "model.membrane.products:values", (*MEMBRANE_SCAN,
                 "membrane.paper_grid", "membrane.variants", "membrane.extension")),
         *[Product(name, f"model.foundation.products:{name}",

@@ -2,14 +2,14 @@
 
 Each applied mass's repeats are read by the capstan equation (1) and by the belt equation over
 the rig's arc θ = ``experiment.contact_angle_deg`` with the weight parameter
-β = ϱ_A g r_0 w/T_0 (`model.experiment.infer`). The source gives neither the fabric's areal
+β = ϱ_A g r_0 w/T_0 (`model.experiment.inference`). The source gives neither the fabric's areal
 density ϱ_A nor the phantom's radius r_0: both are swept over ``experiment.extended``, with
 the strip width w and the speed V assumed there.
 """
 
 import pandas as pd
 
-from model.experiment.infer import belt_values, capstan_values, standard_error
+from model.experiment.inference import belt_values, capstan_values, standard_error
 from model.experiment.rig import Measurement, gram_force
 from model.experiment.table1 import readings
 

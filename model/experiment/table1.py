@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from model.core.config import data_file
 from model.core.errors import ParameterError
 from model.core.validation import require_finite
 from model.experiment.capstan import capstan_mu, capstan_ratio
@@ -105,7 +106,7 @@ def readings(config: dict) -> tuple[pd.DataFrame, float, np.ndarray, np.ndarray]
     the ``experiment`` config section: what Table 1 and Figure 3 both start from."""
     section = config["experiment"]
     theta = contact_angle(section)
-    raw = load_raw_table(section["raw_data"])
+    raw = load_raw_table(data_file(section["raw_data"]))
     return raw, theta, raw["applied_mass_g"].to_numpy(), raw[repeat_columns(raw)].to_numpy()
 
 

@@ -9,7 +9,7 @@ In the paper's non-dimensional variables a scene of the chart is τ₀ = r₀ = 
 ``membrane.numerics``'s with ``chart.numerics`` (by default no refinement beyond the grid
 sequence: its Richardson error, which the stated error includes, measured at a third of the
 interpolation error or less, at a third of the cost). Each node is solved from scratch by
-`model.membrane.products.answer` (the belt equation at c = 0, the 2-D solver with its
+`model.membrane.grid_sequence.nu_F_estimate` (the belt equation at c = 0, the 2-D solver with its
 Richardson error elsewhere), so a chart cut into chunks (``chunk_size`` nodes, one workflow
 job each) merges into exactly the table computed in one piece. A node ends as a result or as
 the model error it raised (column ``status``: InadmissibleScene, ConvergenceError,
@@ -35,7 +35,7 @@ from scipy.interpolate import BarycentricInterpolator
 from model.core.errors import InadmissibleScene, ParameterError
 from model.core.stress import NONE, attempt, message, number
 from model.membrane.belt import capstan_nu_F
-from model.membrane.products import Plan, answer, grid_text, plan_from
+from model.membrane.grid_sequence import Plan, grid_text, nu_F_estimate, plan_from
 from model.membrane.scene import Scene
 from model.membrane.stress import with_numerics
 
@@ -110,7 +110,7 @@ def _arc_deg(cfg: dict, arc_deg: float) -> float:
 @cache
 def _solve(scene: Scene, plan):
     """(outcome, result or error) of one node (each solved once per process)."""
-    return attempt(f"chart node {scene}", answer, scene, plan)
+    return attempt(f"chart node {scene}", nu_F_estimate, scene, plan)
 
 
 def node_row(cfg: dict, arc_deg: float, index: int) -> dict:
@@ -127,9 +127,9 @@ def node_row(cfg: dict, arc_deg: float, index: int) -> dict:
     if outcome != "result":
         return {**row, "status": outcome, "method": NONE,
                 **dict.fromkeys(VALUE_COLUMNS, NONE), "grids": NONE, "message": message(got)}
-    return {**row, "status": "result", "method": got.method, "nu_F": number(got.nu_F),
-            "nu_F_error": number(got.nu_F_error), "correction": number(got.nu_F / mu),
-            "correction_error": number(got.nu_F_error / mu),
+    return {**row, "status": "result", "method": got.method, "nu_F": number(got.value),
+            "nu_F_error": number(got.error), "correction": number(got.value / mu),
+            "correction_error": number(got.error / mu),
             "grids": grid_text(got.grids) or NONE, "message": NONE}  # fmt: skip
 
 

@@ -1,7 +1,7 @@
 """Section 2.3: the error estimate of a 2-D ν_F from its grid sequence, and the sequence
 itself: which sequences are valid (`check_sequence`), how one is refined (`next_grid`), the
 estimate (`richardson`, with the order it may use, `error_order`) and whether a sequence is
-in its asymptotic range (`in_asymptotic_range`); `model.membrane.products` applies them."""
+in its asymptotic range (`in_asymptotic_range`); `model.membrane.grid_sequence` applies them."""
 
 from __future__ import annotations
 

@@ -6,7 +6,7 @@ is solved with kinetic friction and each closure (``derived_balance``: compatibi
 the rotation; ``eq10_sqrt2``: relation (10) as printed) over Figure 7's scenes (τ_max × c,
 which hold Figure 6's), on the grid sequence of ``forensics.membrane.numerics`` (with the
 overrides ``closure_numerics`` of its closure) and the Richardson error of
-`model.membrane.products.nu_F_on_grids`. On the cylinder every reading is
+`model.membrane.grid_sequence.nu_F_on_grids`. On the cylinder every reading is
 the derived operator, so the c = 0 scenes (and the ϱ → 0 limit) are solved once per closure
 with the derived one. Besides ν_F each row carries the slack λ of the finest grid: the
 uniform tangential force the discrete equations need to meet the closure (→ 0 under refinement
@@ -36,7 +36,7 @@ import numpy as np
 import pandas as pd
 
 from model.core.parallel import run_all
-from model.membrane.products import GridResult, answer, plan_from, scene_from
+from model.membrane.grid_sequence import Estimate, nu_F_estimate, plan_from, scene_from
 from model.membrane.solver import solve
 
 COLUMNS = ["candidate", "closure", "tau_max", "c", "nu_F", "nu_F_error", "observed_order",
@@ -72,11 +72,11 @@ def _closures(cfg: dict) -> list[str]:
     return list(f["closures"]) + ([OWN] if f["own_compatibility"] else [])
 
 
-def _row(reading, closure, scene, r: GridResult) -> dict:
+def _row(reading, closure, scene, r: Estimate) -> dict:
     slack = r.solutions[-1].slack if r.method == "2d" else 0.0
     grids = " -> ".join(f"{a}x{b}" for a, b in r.grids) or "none"
     return {"candidate": reading, "closure": closure, "tau_max": scene.tau_max, "c": scene.c,
-            "nu_F": r.nu_F, "nu_F_error": r.nu_F_error, "observed_order": r.order,
+            "nu_F": r.value, "nu_F_error": r.error, "observed_order": r.observed_order,
             "asymptotic": r.asymptotic, "slack": slack, "method": r.method,
             "grids": grids}  # fmt: skip
 
@@ -88,7 +88,7 @@ def _scan_task(cfg_json: str, reading: str, closure: str, tau_max: float, cs: tu
     rows, seeds = [], ()
     for c in cs:
         scene = scene_from(cfg, tau_max=tau_max, c=c)
-        r = answer(scene, plan, seeds)
+        r = nu_F_estimate(scene, plan, seeds)
         seeds = r.solutions
         rows.append(_row(reading, closure, scene, r))
     return rows

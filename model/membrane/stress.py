@@ -3,7 +3,7 @@ extremes, one at a time from ``membrane.scene``, on every path of ``stress.membr
 (the belt equation at c = 0, the 2-D solver at c = 0, the 2-D solver at c ≠ 0); the capstan
 limit ϱ = V = 0 at each τ_max; the grid sequences (2-D paths, exactly the grids given); and c
 itself on the 2-D solver. Every scene is solved from scratch (no continuation), by
-`model.membrane.products.answer`, and ends as `model.core.stress` says. The consistency
+`model.membrane.grid_sequence.nu_F_estimate`, and ends as `model.core.stress` says. The consistency
 checks of a result (column ``checks``):
 
 - ``belt``: a 2-D ν_F at c = 0 agrees with the belt equation within its error estimate
@@ -21,7 +21,13 @@ import pandas as pd
 
 from model.core.stress import NONE, add_check, attempt, message, number, verdict
 from model.membrane.belt import XTOL, capstan_nu_F
-from model.membrane.products import answer, belt_of, grid_text, plan_from, scene_from
+from model.membrane.grid_sequence import (
+    grid_text,
+    nu_F_by_belt,
+    nu_F_estimate,
+    plan_from,
+    scene_from,
+)
 
 SCENE_COLUMNS = ("tau_max", "c", "rho", "E", "nu", "V")
 MONOTONE_SWEEPS = ("tau_max", "capstan")
@@ -76,7 +82,7 @@ def _solve(cfg, where, scene_over, numerics_over, cache):
         return (*built, None, None)
     scene, plan = built[1]
     if (scene, plan) not in cache:
-        outcome, got = attempt(where, answer, scene, plan)
+        outcome, got = attempt(where, nu_F_estimate, scene, plan)
         cache[scene, plan] = (outcome, replace(got, solutions=()) if outcome == "result"
                               else got)  # fmt: skip
     return (*cache[scene, plan], scene, plan)
@@ -87,17 +93,17 @@ def known_limits(scene, r, where) -> tuple[dict, list, list]:
     result ``r`` of ``scene`` (module docstring)."""
     values, passed, failed = {"nu_F_belt": NONE, "nu_F_capstan": NONE}, [], []
     if scene.c == 0 and r.method == "2d":
-        outcome, belt = attempt(where, belt_of, scene)
+        outcome, belt = attempt(where, nu_F_by_belt, scene)
         if outcome != "result":
             failed.append(f"belt: the belt equation refuses the scene ({message(belt)}) but "
-                          f"the 2-D solver gives nu_F = {r.nu_F:.6g}")
+                          f"the 2-D solver gives nu_F = {r.value:.6g}")
         else:
             values["nu_F_belt"] = number(belt)
-            _compare("belt", r.nu_F, belt, r.nu_F_error + XTOL, passed, failed)
+            _compare("belt", r.value, belt, r.error + XTOL, passed, failed)
     if scene.c == 0 and scene.rho == 0:
         cap = capstan_nu_F(scene.tau_max, scene.tau0, scene.arc)
         values["nu_F_capstan"] = number(cap)
-        _compare("capstan", r.nu_F, cap, r.nu_F_error, passed, failed)
+        _compare("capstan", r.value, cap, r.error, passed, failed)
     return values, passed, failed
 
 
@@ -123,8 +129,8 @@ def _row(cfg, sweep, path, value, scene_over, numerics_over, cache) -> dict:
     if got.max_strain > plan.max_strain:
         note = (f"max strain {got.max_strain:.3g} exceeds membrane.numerics.max_strain = "
                 f"{plan.max_strain:g}: outside small-strain elasticity")
-    return {**row, "method": got.method, "nu_F": number(got.nu_F),
-            "nu_F_error": number(got.nu_F_error), "asymptotic": str(got.asymptotic),
+    return {**row, "method": got.method, "nu_F": number(got.value),
+            "nu_F_error": number(got.error), "asymptotic": str(got.asymptotic),
             "max_strain": number(got.max_strain), "grids": grid_text(got.grids) or NONE,
             **limits, **verdict(outcome, note, passed, failed)}  # fmt: skip
 

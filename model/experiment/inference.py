@@ -9,8 +9,8 @@ Three readings of one measurement (`model.experiment.rig.Measurement`, SI units)
   the non-dimensional form of `model.experiment.rig` (β = ϱ_A g r_0 w/T_0, Fr = V/√(g r_0)). At
   ϱ_A = 0 it is dT/dθ = ν_F T, the capstan equation, and is answered by eq. (1) itself;
 - ``membrane``: the 2-D membrane model of Section 2.3 on the surface φ = r_0 − 16c(x¹/l − ½)⁴,
-  l = w, by `model.membrane.products.answer` (the belt equation at c = 0 unless asked for the
-  2-D solve), with its Richardson error. The fabric's E and ν are not measured: the
+  l = w, by `model.membrane.grid_sequence.nu_F_estimate` (the belt equation at c = 0 unless
+  asked for the 2-D solve), with its Richardson error. The fabric's E and ν are not measured: the
   configuration's ``membrane.scene`` values are assumed (Section 2.3 finds ν_F insensitive to
   them), with its gravity g_s (ϱ = β/g_s, V = Fr √g_s).
 
@@ -34,7 +34,7 @@ from model.experiment.capstan import capstan_mu
 from model.experiment.rig import G_N, Measurement
 from model.membrane.admissibility import admit_belt
 from model.membrane.belt import XTOL, belt_nu_F
-from model.membrane.products import Plan, answer
+from model.membrane.grid_sequence import Plan, nu_F_estimate
 from model.membrane.scene import Scene
 
 METHODS = ("capstan", "belt", "membrane")
@@ -135,10 +135,10 @@ def membrane_values(m: Measurement, material: dict, plan: Plan,
     solved, seeds = {}, ()
     for k, ratio in enumerate(m.ratio):
         if ratio not in solved:
-            solved[ratio] = answer(scene(m, k, material), plan, seeds)
+            solved[ratio] = nu_F_estimate(scene(m, k, material), plan, seeds)
             seeds = solved[ratio].solutions
     results = [solved[ratio] for ratio in m.ratio]
-    return np.array([r.nu_F for r in results]), np.array([r.nu_F_error for r in results])
+    return np.array([r.value for r in results]), np.array([r.error for r in results])
 
 
 def standard_error(values) -> float | None:
@@ -169,7 +169,7 @@ def infer(m: Measurement, methods=("capstan", "belt"), material: dict | None = N
           resamples: int = 2000, seed: int = 0,
           chart_dir: Path | None = None) -> dict[str, Estimate]:
     """ν_F of measurement ``m`` by each of ``methods`` (`METHODS`); ``material`` (E, ν, g of
-    membrane.scene) and ``plan`` (`model.membrane.products.plan_from`) for ``membrane``,
+    membrane.scene) and ``plan`` (`model.membrane.grid_sequence.plan_from`) for ``membrane``,
     interpolated on the chart of ``chart_dir`` if given (`chart_values`), else solved."""
     m = m.check()
     readings = {"capstan": lambda: capstan_values(m), "belt": lambda: belt_values(m),
