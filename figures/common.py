@@ -14,6 +14,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.backend_bases import FigureCanvasBase  # noqa: E402
 
+from model.core import config as configuration  # noqa: E402
 from model.core.command_line import Parser  # noqa: E402
 from model.core.errors import ParameterError  # noqa: E402
 from model.core.files import read_json_object, read_table, writable  # noqa: E402
@@ -45,12 +46,14 @@ def save(fig, *paths: str | Path) -> None:
     plt.close(fig)
 
 
-def run(draw, argv: list[str] | None = None) -> int:
+def run(draw, argv: list[str] | None = None, section: str | None = None) -> int:
     """Command line of a figure module: draw the CSV into every output path; a ``draw`` of two
-    arguments is given the scene of the data job's configuration (``--config``,
-    results/config/<job>.json) too. Bad input: exit 2, one line naming it."""
+    arguments is given the scene of a configuration (``--config``: the data job's,
+    results/config/<job>.json, or a whole one such as config/config.yaml, whose ``section``
+    holds the scene) too. Bad input: exit 2, one line naming it."""
     parser = Parser(usage="python -m figures.NAME DATA.csv OUT.png [OUT.pdf ...]"
-                                     " [--config JOB.json]")  # fmt: skip
+                                     " [--config JOB.json | config/config.yaml]")  # fmt: skip
+    parser.set_defaults(section=section)
     parser.add_argument("source")
     parser.add_argument("targets", nargs="+")
     parser.add_argument("--config", help="the data job's configuration (its scene: the title)")
@@ -70,7 +73,7 @@ def draw_and_save(draw, args) -> int:
         if not args.config:
             raise ParameterError("--config: this figure's title needs the data job's "
                                  "configuration (results/config/<job>.json)")  # fmt: skip
-        fig = drawn(draw, data, read_scene(args.config))
+        fig = drawn(draw, data, read_scene(args.config, args.section))
     save(fig, *args.targets)
     return 0
 
@@ -86,9 +89,14 @@ def check_targets(paths: list[str]) -> None:
         writable(path, "OUT")
 
 
-def read_scene(path: str) -> dict:
-    """The scene of a data job's configuration (results/config/<job>.json)."""
-    sections = read_json_object(path, "--config").values()
+def read_scene(path: str, section: str | None = None) -> dict:
+    """The scene of a data job's configuration (results/config/<job>.json: its one section
+    with a scene), or of ``section`` of a YAML configuration (config/config.yaml)."""
+    if Path(path).suffix.lower() in (".yaml", ".yml"):
+        config = configuration.load(path)
+    else:
+        config = read_json_object(path, "--config")
+    sections = [config[section]] if section in config else config.values()
     scenes = [s["scene"] for s in sections if isinstance(s, dict) and "scene" in s]
     if not scenes or not isinstance(scenes[0], dict):
         raise ParameterError(f"--config = {path!r}: no section with a scene")

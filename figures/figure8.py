@@ -25,4 +25,4 @@ def draw(data: pd.DataFrame, scene: dict):
 
 
 if __name__ == "__main__":
-    sys.exit(run(draw))
+    sys.exit(run(draw, section="foundation"))

@@ -9,7 +9,8 @@
 Several products in one process (one ``--out`` per NAME, in order) share what they compute
 in common (e.g. Figures 9 and 10 solve the same scenes;
 `model.foundation.contact.solve_scene` memoises them). Every product is computed before any
-file is written. ``python -m model list`` names every product and the config entries it reads;
+file is written. ``python -m model list`` names every product, in paper order, with one line
+on what it is (`model.core.products.DESCRIPTIONS`);
 ``python -m model json IN.csv OUT.json`` rewrites a product's CSV as one JSON object keyed by
 its first column (results/values.json). ``python -m model infer ...`` gives the coefficient of
 friction one rig measurement implies (`model.experiment.inference`; ``python -m model infer -h``).
@@ -17,16 +18,21 @@ The ``chart-*`` commands make the correction chart (`model.membrane.chart`) in c
 workflow job each: the product ``chart/nodes`` is their merged tables in one piece,
 ``chart/interpolation_error`` the error table on them.
 
-The configuration is checked against config/schema.yaml before any work (`model.core.config`).
+The configuration is the one the package ships (config/config.yaml of the repository) unless
+``--config`` names another; it is checked against config/schema.yaml before any work
+(`model.core.config`).
 Exit status, with one line on standard error and nothing written: 2 for bad input (a
 parameter outside its range, a missing or misspelt key, an unreadable data file), 3 for a
-scene the model does not admit (e.g. negative friction), 4 for a solve that did not converge.
-Progress: one timestamped line per scene or grid solved (logging, to standard error).
+scene the model does not admit (e.g. negative friction), 4 for a solve that did not converge;
+141 when standard output is a pipe closed early (``python -m model list | head -1``), quietly.
+Progress: one timestamped line per scene or grid solved, with "scene k of N" and the time left
+for the scans (logging, to standard error). Installed, the command is also ``skin-friction``.
 """
 
 import argparse
 import logging
 import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -35,28 +41,43 @@ from model.core import config as configuration
 from model.core.command_line import Parser
 from model.core.errors import ConvergenceError, InadmissibleScene, ParameterError
 from model.core.files import read_table, writable, write_csv, write_json
-from model.core.products import PRODUCTS, compute
+from model.core.products import DESCRIPTIONS, compute
 
 EXIT = {ParameterError: 2, InadmissibleScene: 3, ConvergenceError: 4}
 log = logging.getLogger("model")
 
 
+PIPE_CLOSED = 141  # 128 + SIGPIPE, as a shell reports a command whose reader stopped
+
+
 def main(argv: list[str] | None = None) -> int:
+    """The command line (module docstring); the exit status."""
+    try:
+        status = commands(argv)
+        sys.stdout.flush()  # here, so that a reader that stopped is met inside the try
+        return status
+    except BrokenPipeError:  # e.g. `python -m model list | head -1`: end quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # the exit's flush
+        return PIPE_CLOSED
+
+
+def commands(argv: list[str] | None) -> int:
     parser = Parser(prog="python -m model", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
-    sub.add_parser("list", help="name every product")
+    sub.add_parser("list", help="name every product, in paper order, with what it is")
     to_json = sub.add_parser("json", help="rewrite a product CSV as JSON keyed by its first column")
     to_json.add_argument("source")
     to_json.add_argument("target")
     run = sub.add_parser("run", help="compute products and write them as CSV")
-    run.add_argument("name", nargs="+", choices=sorted(PRODUCTS))
+    run.add_argument("name", nargs="+", choices=list(DESCRIPTIONS), metavar="NAME",
+                     help="a product (python -m model list names them)")
     run.add_argument(
         "--out", required=True, action="append", help="CSV file to write (one per NAME)"
     )
     source = run.add_mutually_exclusive_group()
-    source.add_argument("--config", default="config/config.yaml",
-                        help="YAML or JSON configuration (default %(default)s)")
+    source.add_argument("--config", help="YAML or JSON configuration (default: the one the "
+                        "package ships, config/config.yaml of the repository)")
     source.add_argument("--config-json", help="configuration sections as JSON text")
     add_infer_parser(sub)
     add_chart_parsers(sub)
@@ -65,8 +86,9 @@ def main(argv: list[str] | None = None) -> int:
                         format="%(asctime)s %(name)s: %(message)s", datefmt="%H:%M:%S")
 
     if args.command == "list":
-        for name, product in sorted(PRODUCTS.items()):
-            print(f"{name}\t{product.compute}\treads: {', '.join(product.reads)}")
+        width = max(map(len, DESCRIPTIONS))
+        for name, text in DESCRIPTIONS.items():
+            print(f"{name:<{width}}  {text}")
         return 0
     if args.command == "json":
         return guarded(run_json, args)
@@ -90,8 +112,17 @@ def guarded(function, *args) -> int:
         return next(code for cls, code in EXIT.items() if isinstance(err, cls))
 
 
+def output(path: str, flag: str, suffix: str = ".csv") -> None:
+    """``path`` writable, with the suffix of what is written there (ParameterError otherwise:
+    ``--out f3.png`` would be a CSV named .png)."""
+    writable(path, flag)
+    if Path(path).suffix.lower() != suffix:
+        raise ParameterError(f"{flag} = {path!r}: writes {suffix[1:].upper()}, so its name must "
+                             f"end in {suffix} (a figure: python -m figures.NAME)")  # fmt: skip
+
+
 def run_json(args) -> int:
-    writable(args.target, "OUT.json")
+    output(args.target, "OUT.json", ".json")
     write_json(read_table(args.source, "IN.csv"), args.target)
     return 0
 
@@ -99,7 +130,7 @@ def run_json(args) -> int:
 def compute_all(args) -> int:
     """Every product computed (its --out checked first) before any is written."""
     for out in args.out:
-        writable(out, "--out")
+        output(out, "--out")
     if args.config_json is not None:
         config = configuration.load(text=args.config_json)
     else:
@@ -139,7 +170,7 @@ def run_chart(args) -> int:
     are: a job imports the code of its own section only)."""
     from model.membrane import chart
 
-    writable(args.out, "--out")
+    output(args.out, "--out")
     config = configuration.load(args.config)
     for section in ("chart", "membrane") if args.command != "chart-merge" else ("chart",):
         configuration.entry(config, section)
@@ -180,8 +211,8 @@ def add_infer_parser(sub) -> None:
     p.add_argument("--level", default="0.95", help="bootstrap interval level (default 0.95)")
     p.add_argument("--resamples", default="2000", help="bootstrap resamples (default 2000)")
     p.add_argument("--seed", default="0", help="bootstrap seed (default 0)")
-    p.add_argument("--config", default="config/config.yaml",
-                   help="its membrane section: E, nu, g and numerics (default %(default)s)")
+    p.add_argument("--config", help="its membrane section: E, nu, g and numerics (default: "
+                   "the configuration the package ships, config/config.yaml)")
     p.add_argument("--json", help="write the result as JSON to this file (- for stdout)")
 
 

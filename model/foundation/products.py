@@ -27,6 +27,7 @@ import pandas as pd
 
 from model.core.errors import InadmissibleScene, ResolutionError
 from model.core.files import writable
+from model.core.progress import Progress
 from model.foundation.balance import imbalance, resultants
 from model.foundation.contact import Solution, solve_scene
 from model.foundation.scene import Numerics, Scene
@@ -139,12 +140,11 @@ def figure_table(cfg: dict, figure: str) -> pd.DataFrame:
     if fields_dir:  # a folder to write in, checked before the solves
         writable(Path(fields_dir.format(figure=figure)) / "check.npz", "foundation.fields_dir")
     solved = []
+    progress = Progress(figure, len(todo), log)
     for v, sc in todo:
-        start = time.perf_counter()
-        where = f"{figure}, {'E_bar' if figure == 'figure8' else 'a0'} = {v:g}"
-        solved.append((v, check(solve_scene(sc, num), num, where)))
-        log.info("%s: solved on %s in %.1f s", where, "x".join(map(str, solved[-1][1].shape)),
-                 time.perf_counter() - start)  # fmt: skip
+        scanned = f"{'E_bar' if figure == 'figure8' else 'a0'} = {v:g}"
+        solved.append((v, check(solve_scene(sc, num), num, f"{figure}, {scanned}")))
+        progress.done(f"{scanned}, grid {'x'.join(map(str, solved[-1][1].shape))}")
     first, cols = COLUMNS[figure]
     rows = [{first: v, **{k: measures(sol)[k] for k in cols + DIAGNOSTICS}} for v, sol in solved]
     if fields_dir:  # only after every scene has converged; "{figure}" names the figure

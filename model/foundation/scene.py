@@ -14,20 +14,21 @@ LIMITING_VARIANTS = ("derived", "printed")
 
 @dataclass(frozen=True)
 class Scene:
-    """Physical parameters of one Section 3.3 experiment (names as in the paper)."""
+    """Physical parameters of one Section 3.3 experiment (names as in the paper; by default
+    the paper's, those of ``foundation.scene``: tests/test_api.py holds them equal)."""
 
-    E_bar: float  # Young's modulus of the foundation, Ē
-    nu_bar: float  # Poisson's ratio of the foundation, ν̄
-    a0: float  # inner radius of the foundation
-    a: float  # outer radius (the shell's radius)
-    L: float  # half-length of the foundation in x
-    ell: float  # half-length of the contact region in x, ℓ
-    h: float  # shell thickness
-    E: float  # Young's modulus of the shell
-    nu: float  # Poisson's ratio of the shell
-    nu_F: float  # coefficient of friction
-    tau0: float  # edge traction on θ = −π/2
-    tau_max: float  # edge traction on θ = 0
+    E_bar: float = 10.0  # Young's modulus of the foundation, Ē
+    nu_bar: float = 0.0  # Poisson's ratio of the foundation, ν̄
+    a0: float = 0.25  # inner radius of the foundation
+    a: float = 1.0  # outer radius (the shell's radius)
+    L: float = 0.5  # half-length of the foundation in x
+    ell: float = 0.25  # half-length of the contact region in x, ℓ
+    h: float = 0.001  # shell thickness
+    E: float = 1000.0  # Young's modulus of the shell
+    nu: float = 0.25  # Poisson's ratio of the shell
+    nu_F: float = 1.0  # coefficient of friction
+    tau0: float = 1.0  # edge traction on θ = −π/2
+    tau_max: float = 2.0  # edge traction on θ = 0
 
     def __post_init__(self):
         require_positive("E_bar", self.E_bar)

@@ -13,23 +13,13 @@ Public API (the rest of the package is internal)::
 - `configured_numerics` (**changes): the configured `Plan`, with changes by keyword;
 - `Plan`, `Numerics`, `Estimate`: the numerics of a ν_F, of one grid, and the result.
 
-The names are imported when first used, so that importing one module of the package (the
-belt equation, say) does not import the 2-D solver.
+The names are imported when first used (`model.core.public`).
 """
 
-import importlib
+from model.core.public import lazy_names
 
-_HOME = {"nu_F": "grid_sequence", "configured_numerics": "grid_sequence",
+HOMES = {"nu_F": "grid_sequence", "configured_numerics": "grid_sequence",
          "Estimate": "grid_sequence", "Plan": "grid_sequence", "Scene": "scene",
-         "Numerics": "scene"}  # fmt: skip
-__all__ = list(_HOME)
-
-
-def __getattr__(name: str):
-    if name not in _HOME:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    return getattr(importlib.import_module(f"{__name__}.{_HOME[name]}"), name)
-
-
-def __dir__() -> list[str]:
-    return sorted([*globals(), *__all__])
+         "Numerics": "scene"}  # name -> its module
+__all__ = list(HOMES)
+__getattr__, __dir__ = lazy_names(__name__, HOMES)

@@ -22,6 +22,7 @@ from functools import lru_cache
 import pandas as pd
 
 from model.core.errors import ParameterError
+from model.core.progress import Progress
 from model.membrane.belt import XTOL, capstan_nu_F
 from model.membrane.grid_sequence import (
     Estimate,
@@ -38,16 +39,18 @@ from model.membrane.grid_sequence import (
 log = logging.getLogger(__name__)
 
 
-def _scan(cfg, rows) -> pd.DataFrame:
+def _scan(cfg, rows, what: str) -> pd.DataFrame:
     """One row per (extra columns, scene changes) of ``rows``, solved in order (continuation);
-    a scene met again reuses its first estimate."""
+    a scene met again reuses its first estimate. Progress logged as ``what``."""
     plan = plan_from(cfg)
     out, seeds, solved = [], (), {}
+    progress = Progress(what, len(rows), log)
     for extra, changes in rows:
         scene = scene_from(cfg, **changes)
         if scene not in solved:
             solved[scene] = nu_F_estimate(scene, plan, seeds)
         r = solved[scene]
+        progress.done(", ".join(f"{k} = {v:g}" for k, v in changes.items()))
         seeds = r.solutions
         out.append({**extra, "nu_F": r.value, "nu_F_error": r.error,
                     "observed_order": r.observed_order, "asymptotic": r.asymptotic,
@@ -64,7 +67,7 @@ def _how(plan: Plan, r: Estimate) -> dict:
 def figure4(cfg: dict) -> pd.DataFrame:
     """Figure 4: ν_F against τ_max (c = 0), with the capstan (1) and belt-equation values."""
     taus = cfg["membrane"]["figure4"]["tau_max"]
-    table = _scan(cfg, [({"tau_max": t}, {"tau_max": t}) for t in taus])
+    table = _scan(cfg, [({"tau_max": t}, {"tau_max": t}) for t in taus], "figure4")
     table["nu_F_capstan"] = [capstan_nu_F(t, s.tau0, s.arc)
                              for t, s in ((t, scene_from(cfg, tau_max=t)) for t in taus)]
     table["nu_F_belt"] = [nu_F_by_belt(scene_from(cfg, tau_max=t)) for t in taus]
@@ -75,7 +78,8 @@ def figure5(cfg: dict) -> pd.DataFrame:
     """Figure 5: ν_F against ϱ for three τ_max (c = 0), with the belt-equation values."""
     f = cfg["membrane"]["figure5"]
     pairs = [(t, r) for t in f["tau_max"] for r in f["rho"]]
-    table = _scan(cfg, [({"tau_max": t, "rho": r}, {"tau_max": t, "rho": r}) for t, r in pairs])
+    table = _scan(cfg, [({"tau_max": t, "rho": r}, {"tau_max": t, "rho": r}) for t, r in pairs],
+                  "figure5")
     table["nu_F_belt"] = [nu_F_by_belt(scene_from(cfg, tau_max=t, rho=r)) for t, r in pairs]
     return table
 
@@ -90,7 +94,8 @@ def _curvature_scenes(cfg: dict, figure: str) -> list[tuple[float, float]]:
 def _curvature_table(membrane_json: str) -> pd.DataFrame:
     cfg = {"membrane": json.loads(membrane_json)}
     scenes = dict.fromkeys(_curvature_scenes(cfg, "figure7") + _curvature_scenes(cfg, "figure6"))
-    return _scan(cfg, [({"tau_max": t, "c": c}, {"tau_max": t, "c": c}) for t, c in scenes])
+    return _scan(cfg, [({"tau_max": t, "c": c}, {"tau_max": t, "c": c}) for t, c in scenes],
+                 "figures 6, 7")
 
 
 def curvature_scan(cfg: dict) -> pd.DataFrame:
@@ -125,7 +130,7 @@ def sensitivity(cfg: dict) -> pd.DataFrame:
     """ν_F at the baseline with one of ν, E, V varied (Section 2.3's sentence on them)."""
     s = cfg["membrane"]["sensitivity"]
     rows = [({"parameter": k, "value": float(v)}, {k: v}) for k in ("nu", "E", "V") for v in s[k]]
-    return _scan(cfg, rows)
+    return _scan(cfg, rows, "sensitivity")
 
 
 def variant_config(cfg: dict, variant: str) -> dict:
