@@ -77,7 +77,7 @@ class Numerics:
     ±ℓ and r = a with largest/smallest spacing ``foundation_stretch``.
     Solver: ``x_symmetric`` solves for x → −x symmetric loads only; ``limiting_variant`` the
     limiting-equilibrium rows (derived | printed); the semismooth Newton stops at a step
-    |δy|/|y| ≤ ``newton_rtol`` within ``newton_max_iterations``; ``friction_rtol`` the
+    ``|δy|/|y| ≤ newton_rtol`` within ``newton_max_iterations``; ``friction_rtol`` the
     tolerance of the friction condition and of the multiplier's sign; a two-cycle of nodes at
     the limit is accepted if their λ ≥ −``cycle_multiplier_rtol`` max|λ|. Measures:
     ``band_fraction`` of each side's extent left out of ω for the converging norms.

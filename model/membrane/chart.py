@@ -274,9 +274,9 @@ def interpolation_error(cfg: dict, charts: dict[float, pd.DataFrame]) -> pd.Data
             except InadmissibleScene:  # a node it needs was refused: not compared
                 continue
             if outcome == "result":
-                gaps.append(abs(interpolated - direct.nu_F))
+                gaps.append(abs(interpolated - direct.value))
                 mus.append(mu_capstan(R, arc_deg))
-                directs.append(direct.nu_F)
+                directs.append(direct.value)
         if not gaps:
             raise ParameterError(f"{where}: none gives a value to compare at arc "
                                  f"{arc_deg:g}")  # fmt: skip

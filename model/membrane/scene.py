@@ -77,7 +77,10 @@ class Scene:
 
 @dataclass(frozen=True)
 class Numerics:
-    """Discretisation and solver choices (config `membrane.numerics`)."""
+    """Discretisation and solver choices of one grid (config `membrane.numerics`). Its
+    defaults are not the configured numerics (they are a second-order 17 × 25 grid, without
+    an error estimate): a ν_F takes a `model.membrane.grid_sequence.Plan`, by default the
+    configured one (`model.membrane.configured_numerics`)."""
 
     n1: int = 17  # nodes across x¹ ∈ (0, l) (full width; the half grid has (n1 + 1)/2)
     n2: int = 25  # nodes along x² ∈ (−π/2, −π/2 + arc)
