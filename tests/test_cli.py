@@ -6,8 +6,12 @@ malformed data file, negative friction, a grid that does not resolve the force b
 
 import copy
 import json
+import logging
 import os
 import stat
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 import yaml
@@ -15,6 +19,7 @@ import yaml
 from model import __main__ as cli
 from model.core.config import load
 from model.core.files import write_csv
+from model.core.products import DESCRIPTIONS, PRODUCTS
 
 with open("config/config.yaml") as _f:
     CONFIG = yaml.safe_load(_f)
@@ -263,3 +268,87 @@ def test_a_fields_folder_that_is_a_file_exits_2_before_the_solves(tmp_path, caps
     cfg["foundation"]["numerics"].update(SMALL_FOUNDATION)
     status, errors = run(tmp_path, "figure8", cfg, capsys)
     assert status == 2 and len(errors) == 1 and "foundation.fields_dir" in errors[0], errors
+
+
+# -- the command line as a user meets it: list, pipes, outputs, help, any folder, progress ----
+ROOT = Path(__file__).parents[1]
+
+
+def test_list_names_every_product_in_paper_order_with_what_it_is(capsys):
+    assert cli.main(["list"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    names = [line.split()[0] for line in lines]
+    assert sorted(names) == sorted(PRODUCTS) and names == list(DESCRIPTIONS)
+    assert names.index("figure3") < names.index("figure4") < names.index("figure10")
+    assert all(len(line.split(None, 1)) == 2 and len(line) <= 100 for line in lines), lines
+
+
+def test_a_reader_that_stops_ends_the_command_quietly():
+    """``python -m model list | head -1``: stdout a pipe whose reader has gone. No traceback,
+    the status a shell gives a command stopped by SIGPIPE."""
+    read, write = os.pipe()
+    os.close(read)
+    done = subprocess.run([sys.executable, "-m", "model", "list"], stdout=write,
+                          stderr=subprocess.PIPE, text=True, cwd=ROOT)  # fmt: skip
+    os.close(write)
+    assert done.returncode == cli.PIPE_CLOSED and done.stderr == "", done.stderr
+
+
+def test_out_refuses_a_suffix_it_does_not_write(tmp_path, capsys):
+    """``--out f3.png`` wrote CSV into a .png: exit 2, one line, nothing computed or written."""
+    for argv in (["run", "figure3", "--out", str(tmp_path / "f3.png")],
+                 ["json", "tests/reference/table1.csv", str(tmp_path / "t.csv")]):
+        assert cli.main(argv) == 2
+        err = capsys.readouterr().err
+        lines = [line for line in err.splitlines() if "error" in line]
+        assert len(lines) == 1 and "must end in" in lines[0] and "computing" not in err, err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_run_help_names_no_wall_of_products(capsys):
+    with pytest.raises(SystemExit):
+        cli.main(["run", "--help"])
+    out = capsys.readouterr().out
+    assert "NAME" in out and "figure10" not in out and "model list" in out
+
+
+def test_the_shipped_configuration_works_from_any_folder(tmp_path, monkeypatch):
+    """No config/config.yaml and no data/ in the working directory: ``run figure3`` and
+    ``infer`` read the configuration and Table 1's raw data the package ships."""
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(["run", "figure3", "--out", "f3.csv"]) == 0
+    assert (tmp_path / "f3.csv").read_text() == (ROOT / "tests/reference/figure3.csv").read_text()
+    assert cli.main(["infer", "--mass-g", "10", "--tmax-g", "16", "15", "--width", "30mm",
+                     "--density-gsm", "50", "--radius", "5cm"]) == 0  # fmt: skip
+
+
+@pytest.mark.parametrize("figure", ["figure4", "figure8"])
+def test_a_figure_draws_the_csv_of_run_with_the_plain_configuration(figure, tmp_path):
+    """``python -m model run figureN --out f.csv`` then ``python -m figures.figureN f.csv
+    f.png --config config/config.yaml``: the title's scene from the configuration's section
+    of the figure (Figure 8's is the foundation's, not the first scene in the file)."""
+    import importlib
+
+    from figures.common import read_scene
+
+    data = tmp_path / f"{figure}.csv"
+    if figure == "figure4":  # the belt equation: seconds
+        assert cli.main(["run", figure, "--out", str(data)]) == 0
+    else:  # the same file as `run figure8` writes (40 s of solves)
+        data.write_text((ROOT / "tests/reference/figure8.csv").read_text())
+    module = importlib.import_module(f"figures.{figure}")
+    section = "membrane" if figure == "figure4" else "foundation"
+    argv = [str(data), str(tmp_path / f"{figure}.png"), "--config", "config/config.yaml"]
+    assert module.run(module.draw, argv, section=section) == 0
+    assert (tmp_path / f"{figure}.png").stat().st_size > 0
+    assert read_scene("config/config.yaml", section) == CONFIG[section]["scene"]
+
+
+def test_a_scan_reports_scene_k_of_n_and_the_time_left(tmp_path, caplog):
+    caplog.set_level(logging.INFO)
+    assert cli.main(["run", "figure4", "--out", str(tmp_path / "f4.csv")]) == 0
+    lines = [r.getMessage() for r in caplog.records if "scene" in r.getMessage()
+             and " of " in r.getMessage()]  # fmt: skip
+    n = len(CONFIG["membrane"]["figure4"]["tau_max"])
+    assert lines[0].startswith(f"figure4: scene 1 of {n} (tau_max = 1.25)") and "left" in lines[0]
+    assert lines[-1].startswith(f"figure4: scene {n} of {n}") and lines[-1].endswith("done")

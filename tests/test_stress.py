@@ -102,7 +102,7 @@ def test_a_traceback_is_recorded_as_such(monkeypatch):
     def broken(scene, plan):
         raise ZeroDivisionError("a bug")
 
-    monkeypatch.setattr(membrane_stress, "answer", broken)
+    monkeypatch.setattr(membrane_stress, "nu_F_estimate", broken)
     t = membrane_stress.membrane(small_membrane(tau_max=[1.5]))
     assert list(t["outcome"]) == ["traceback"] and t["message"][0] == "ZeroDivisionError: a bug"
 

@@ -84,16 +84,16 @@ PRODUCTS = {
 # with one line of what it is (``python -m model list``); tests/test_cli.py holds the names
 # those of PRODUCTS
 DESCRIPTIONS = {
-    "table1": "Table 1: the tensometer readings recomputed from the raw repeats, with mu",
+    "table1": "Table 1: the tensometer readings recomputed from the raw repeats",
     "figure3": "Figure 3: the tension ratio against applied mass, and the capstan fit",
     "table1_extended": "Table 1 read by the belt equation with the fabric's weight",
-    "figure4": "Figure 4: nu_F against tau_max (c = 0), beside the capstan and belt values",
+    "figure4": "Figure 4: nu_F against tau_max (c = 0), the capstan and belt values",
     "figure5": "Figure 5: nu_F against the membrane's mass density rho",
     "figure6": "Figure 6: nu_F against the curvature c >= 0 (barrels)",
     "figure7": "Figure 7: nu_F against the curvature c (saddles and barrels)",
     "values": "Section 2.3: every number the text quotes, with its grid and error",
     "sensitivity": "Section 2.3: nu_F against Poisson's ratio, Young's modulus and speed",
-    "figure8": "Figure 8: surface displacement and shear against the foundation's E_bar",
+    "figure8": "Figure 8: surface displacement and shear against the foundation E_bar",
     "figure9": "Figure 9: surface displacement and shear against the inner radius a0",
     "figure10": "Figure 10: surface stress against the inner radius a0",
     "forensics/membrane": "Figures 6, 7 by every reading of the tangential operator",
