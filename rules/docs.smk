@@ -8,6 +8,7 @@ import glob
 SITE_CODE = [
     *package_code("docs"),
     *INPUT_CHECKS,
+    *SECTION_CODE["experiment_extended"], *SECTION_CODE["foundation"],  # the API page's docstrings
     *sorted(glob.glob("docs/pages/*.md")),
     "docs/_static/site.css",
     "paper/errata.md",
@@ -29,6 +30,7 @@ SITE_PAGES = {
     "index": FRONT_PAGE_READS,
     "workflow": ["results/rulegraph.svg"],
     "errata": [],
+    "api": [],
     **{
         name: [*(p for p in NOTEBOOK_INPUTS.get(name, []) if p.startswith("results/")),
                f"results/notebooks/{name}.ipynb"]
