@@ -26,6 +26,7 @@ from __future__ import annotations
 import logging
 from dataclasses import dataclass, fields, replace
 
+from model.core.config import load
 from model.core.errors import ConvergenceError, ParameterError, ResolutionError
 from model.membrane.admissibility import admit_2d, admit_belt, warn_strain
 from model.membrane.belt import XTOL, belt_nu_F
@@ -207,8 +208,6 @@ def configured_numerics(**changes) -> Plan:
     the package ships: Chebyshev collocation on its grid sequence), with ``changes`` by keyword:
     any entry of ``membrane.numerics``, e.g. ``accuracy=2, grids=[[17, 25], [33, 49], [65,
     97]]``."""
-    from model.core.config import load
-
     return plan_from(load(), **changes)
 
 
