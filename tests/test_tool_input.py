@@ -88,7 +88,7 @@ CASES = {  # id: (command, argv with {name} for inputs, the words the message mu
                                             "{empty_json}"], "not a Snakemake profile"),
     "fresh clone commit": (fresh_clone.main, ["--commit", "no-such-commit"], "not a commit"),
     "unknown product": (cli.main, ["run", "figure99", "--out", "{dir}/o.csv"],
-                        "argument name: invalid choice: 'figure99'"),
+                        "argument NAME: invalid choice: 'figure99'"),
     "missing option": (cli.main, ["infer", "--mass-g", "10"], "required: --width"),
     "figure usage": (lambda argv: run(figure4.draw, argv), [],
                      "the following arguments are required: source"),  # fmt: skip
