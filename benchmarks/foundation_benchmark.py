@@ -33,6 +33,7 @@ import pandas as pd
 
 import model.foundation.contact as contact
 import model.foundation.responses as responses
+from model.core import blas
 from model.core.command_line import Parser
 from model.core.files import write_csv
 from model.core.products import compute
@@ -126,6 +127,8 @@ def main(argv=None) -> int:
                 "min_s": lo,
                 "max_s": hi,
                 "openblas_threads": os.environ.get("OPENBLAS_NUM_THREADS", "default"),
+                "machine": blas.machine(),
+                "blas_kernel": blas.kernel(),
             }
         )
         print(f"{case:55s} {str(shape):16s} median {median:8.2f} s", file=sys.stderr)

@@ -26,6 +26,7 @@ import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import pandas as pd
 import yaml
 
+from model.core import blas
 from model.core.command_line import Parser
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -96,7 +97,7 @@ def main(argv=None) -> int:
     for i in range(args.repeats):
         rows.append(run("baseline", BASELINE, args.cores, i))
         rows.append(run("configured", None, args.cores, i))
-    table = pd.DataFrame(rows)
+    table = pd.DataFrame(rows).assign(machine=blas.machine(), blas_kernel=blas.kernel())
     for scheme, group in table.groupby("scheme", sort=False):
         print(f"{scheme}: median {statistics.median(group['seconds']):.1f} s of "
               f"{len(group)} runs ({', '.join(f'{s:.1f}' for s in group['seconds'])})")

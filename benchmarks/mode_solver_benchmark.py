@@ -26,6 +26,7 @@ import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import numpy as np
 import pandas as pd
 
+from model.core import blas
 from model.core.command_line import Parser
 from model.core.errors import ParameterError
 from model.core.theta_grid import theta_grid
@@ -107,6 +108,7 @@ def main(argv=None) -> int:
             "min_layers": int(solver.depths.min()), "r_layers": shape[2],
             "resolves": solver.resolves,
             "openblas_threads": os.environ.get("OPENBLAS_NUM_THREADS", "default"),
+            "machine": blas.machine(), "blas_kernel": blas.kernel(),
         })  # fmt: skip
         print(f"{text:12s} {len(sources)} sources: plain {t_plain:7.2f} s, fast {t_fast:6.2f} s"
               f" (medians of {args.repeats}), ratio {t_plain / t_fast:5.1f}, max relative "

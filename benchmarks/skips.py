@@ -17,6 +17,7 @@ import time
 import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import pandas as pd
 
+from model.core import blas
 from model.core.command_line import Parser
 from model.foundation.contact import ContactSolver
 from model.foundation.forensics import surface_displacement
@@ -197,7 +198,7 @@ def main(argv=None) -> int:
     rows.append({"product": "Figures 9 and 10", "done naively": "the a0 scan solved twice",
                  "skips or reuses": f"one job: {n9} scenes solved once for both figures",
                  "naive_s": float("nan"), "with_s": float("nan"), "saving": 2.0})  # fmt: skip
-    table = pd.DataFrame(rows)
+    table = pd.DataFrame(rows).assign(machine=blas.machine(), blas_kernel=blas.kernel())
     if out:
         table.to_csv(out, index=False)
     print("| product | done naively | skips or reuses | naive (s) | with it (s) | saving |")

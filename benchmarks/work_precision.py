@@ -26,7 +26,8 @@ grid of the figures, the uniform finite-difference grid), the solves of its sequ
 (n_x_contact, n_theta_contact) grids; the reference is the Richardson limit in θ of the
 ``reference`` sequence of the clustered grid.
 
-Timings are of this machine (``platform``, CPU count and BLAS threads in every row); they are
+Timings are of this machine (``platform``, ``machine``, CPU count, BLAS kernels and threads
+in every row); they are
 benchmarks, not regression data. Every row marks whether it is the configured operating point.
 """
 
@@ -45,6 +46,7 @@ import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import numpy as np
 import pandas as pd
 
+from model.core import blas
 from model.core.command_line import Parser
 from model.core.convergence import observed_order, richardson_error, richardson_limit
 from model.core.fd import SPECTRAL
@@ -59,8 +61,10 @@ RESOLVED = 3.0  # an error below this many reference errors is not resolved by t
 
 
 def machine() -> dict:
+    """The machine, its BLAS kernels and threads, for every row (`model.core.blas`)."""
     return {"platform": platform.platform(), "cpus": os.cpu_count(),
-            "blas_threads": os.environ.get("OPENBLAS_NUM_THREADS", "default")}  # fmt: skip
+            "blas_threads": os.environ.get("OPENBLAS_NUM_THREADS", "default"),
+            "machine": blas.machine(), "blas_kernel": blas.kernel()}  # fmt: skip
 
 
 def timed(fn, repeats: int):

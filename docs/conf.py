@@ -11,7 +11,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from docs.prose import substitutions  # noqa: E402
-from docs.provenance import commit, config_hash, newest  # noqa: E402
+from docs.provenance import blas_kernel, commit, config_hash, newest  # noqa: E402
 from docs.values import Results  # noqa: E402
 
 SETTINGS = json.loads(Path(os.environ["SITE_SETTINGS"]).read_text())
@@ -51,7 +51,7 @@ html_theme_options = {
     "secondary_sidebar_items": {"index": []},  # the claims table takes the width
 }
 
-PROVENANCE = {"commit": commit(), "config": config_hash(CONFIG)}
+PROVENANCE = {"commit": commit(), "config": config_hash(CONFIG), "blas": blas_kernel()}
 
 
 def provenance(app, pagename, templatename, context, doctree):
@@ -62,7 +62,8 @@ def provenance(app, pagename, templatename, context, doctree):
     dated = (f"dated {newest(inputs)} (the newest of the {len(inputs)} results files this page "
              "reads)" if inputs else "this page reads no results files")  # fmt: skip
     line = (f'<p class="provenance">Results of commit <code>{PROVENANCE["commit"]}</code>, '
-            f'configuration <code>{PROVENANCE["config"]}</code>; {dated}.</p>')  # fmt: skip
+            f'configuration <code>{PROVENANCE["config"]}</code>, BLAS kernels '
+            f'<code>{PROVENANCE["blas"]}</code>; {dated}.</p>')  # fmt: skip
     context["body"] = line + context["body"]
 
 

@@ -1,11 +1,15 @@
 """What each page states about the results it shows: the commit of the code that made them,
-the hash of the configuration, and the date of the newest results file the page reads."""
+the hash of the configuration, the date of the newest results file the page reads, and the
+BLAS kernels of the environment that built it (`model.core.blas`; the workflow's jobs run in
+the same one)."""
 
 import datetime
 import hashlib
 import json
 import subprocess
 from pathlib import Path
+
+from model.core.blas import kernel as blas_kernel  # noqa: F401 (a provenance of the pages)
 
 ROOT = Path(__file__).resolve().parents[1]
 
