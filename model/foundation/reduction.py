@@ -42,7 +42,7 @@ from model.core.theta_grid import theta_grid
 from model.foundation.assembly import foundation_module, module_params, shell_module
 from model.foundation.contact_grid import ContactGrid
 from model.foundation.grid import numerics_shape
-from model.foundation.responses import mode_responses, synthesise
+from model.foundation.responses import mode_responses, unit_synthesis
 from model.foundation.scene import Numerics, Scene
 
 
@@ -172,15 +172,17 @@ class ReducedProblem:
         num = self.numerics
         R = mode_responses(self.scene, self.shape, num.foundation_stretch, num.theta_width,
                            sources)  # fmt: skip
-        self.Z = synthesise(g, R, self._used_rows()) / self.scene.E_bar
-        if self.Z.shape[1] != self.rows_kept.size:
-            raise ValueError(f"{self.Z.shape[1]} loads but {self.rows_kept.size} rows")
+        # Z = Z₁/Ē, Z₁ the map at Ē = 1 (shared by the scenes of one foundation and grid)
+        self.Z1 = unit_synthesis(g, R, self._used_rows())
+        if self.Z1.shape[1] != self.rows_kept.size:
+            raise ValueError(f"{self.Z1.shape[1]} loads but {self.rows_kept.size} rows")
         pos = self.row_pos[idx_b]
         keep = pos >= 0
         self.R_b0 = np.empty(self.rows_kept.size)
         self.R_b0[pos[keep]] = R_b0[keep]
-        self.K_b = np.empty((self.rows_kept.size, self.Z.shape[1]))
-        self.K_b[pos[keep]] = J_b[np.flatnonzero(keep)][:, self.used] @ self.Z
+        self.K_b = np.empty((self.rows_kept.size, self.Z1.shape[1]))
+        self.K_b[pos[keep]] = self.through_Z(J_b[np.flatnonzero(keep)][:, self.used])
+        self._K = np.empty(self.K_b.shape, order="F")  # the Newton matrix, factored in place
         # ‖R_S(0)‖ of the bonded rows: the edge loads, the scale of the residuals reported
         self.load_norm = float(np.linalg.norm(self.R_b0))
 
@@ -198,11 +200,17 @@ class ReducedProblem:
         i, q = np.divmod(np.arange(self.n), g.jt.size)
         return values[np.where(self.half, i, g.ix.size - 1 - i) * g.jt.size + q]
 
+    def through_Z(self, J) -> np.ndarray:
+        """J Z = (J Z₁)/Ē for a sparse J over the used local unknowns."""
+        out = J @ self.Z1
+        out /= self.scene.E_bar
+        return out
+
     def local_field(self, y: np.ndarray) -> np.ndarray:
         """U at the local nodes (stacked like the ContactGrid unknowns; zero where no shell
         row reads it) for the load y."""
         out = np.zeros(3 * self.grid.size)
-        out[self.used] = self.Z @ y
+        out[self.used] = self.Z1 @ (y / self.scene.E_bar)
         return out
 
     def full_rows(self, U_loc, limiting):
@@ -224,9 +232,14 @@ class ReducedProblem:
     # -- iterations -----------------------------------------------------------------------
     def residual(self, y, limiting, jacobian=True):
         """R_S(Z y) on the rows kept and (if asked) its reduced Jacobian: bonded rows from
-        K_b, limiting rows evaluated."""
+        K_b, limiting rows evaluated. The Jacobian is written into one buffer, reused by every
+        step (the previous step's matrix is no longer needed: `newton_step` factors it in
+        place)."""
         R = self.R_b0 + self.K_b @ y
-        K = self.K_b.copy() if jacobian else None
+        K = None
+        if jacobian:
+            K = self._K
+            np.copyto(K, self.K_b)
         mask = limiting & self.half
         if mask.any():
             idx, R_l, J_l = self._rows("limiting", self.local_field(y), mask, jacobian)
@@ -234,14 +247,15 @@ class ReducedProblem:
             keep = pos >= 0
             R[pos[keep]] = R_l[keep]
             if jacobian:
-                K[pos[keep]] = J_l[np.flatnonzero(keep)][:, self.used] @ self.Z
+                K[pos[keep]] = self.through_Z(J_l[np.flatnonzero(keep)][:, self.used])
         return R, K
 
     def newton_step(self, y, limiting):
         """One Newton step on R_S(Z y) = 0 with the rows of the limiting map: returns the new
         y and the relative step ‖δy‖/‖y‖."""
         R, K = self.residual(y, limiting)
-        dy = sla.lu_solve(sla.lu_factor(K, check_finite=False), -R, check_finite=False)
+        lu = sla.lu_factor(K, overwrite_a=True, check_finite=False)  # K is Fortran-ordered
+        dy = sla.lu_solve(lu, -R, check_finite=False)
         y = y + dy
         return y, float(np.linalg.norm(dy) / max(np.linalg.norm(y), 1e-300))
 

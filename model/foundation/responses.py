@@ -121,17 +121,36 @@ def mirrored(i, c, n: int, half: bool) -> tuple[np.ndarray, np.ndarray]:
 def synthesise(grid: ContactGrid, R: Responses, used: tuple) -> np.ndarray:
     """Z[u, (σ, q)] = Σ_m w_m Re(V[j_u, m] V⁻¹[m, q] R_m[ρ_u, σ]) (module docstring) at the
     local unknowns ``used`` = (component, x-node of ω̄, θ-node of ω̄, r-layer) arrays, for the
-    loads σ at every θ-node q of ω̄."""
+    loads σ at every θ-node q of ω̄. The product is formed as Yᵀ[(ρ, σ), (j, q)], so that each
+    row of Z gathers runs of q contiguous in memory, written once into Z."""
     modes = grid.theta.modes()
     jt, nto = grid.jt, grid.jt.size
     n_m, shape_rs = R.contact.shape[0], R.contact.shape[1:]  # (3, x-nodes, layers, sources)
     W = (modes.V[jt] * modes.weights)[:, None, :] * modes.V_inv[:, jt].T[None, :, :]
     W = W.reshape(nto * nto, n_m)  # (j, q) × m
     C = R.contact.reshape(n_m, -1)
-    Y = (np.hstack([W.real, -W.imag]) @ np.vstack([C.real, C.imag]))
-    Y = Y.reshape(nto, nto, *shape_rs)
+    Yt = np.vstack([C.real, C.imag]).T @ np.hstack([W.real, -W.imag]).T  # (ρ, σ) × (j, q)
+    Yt = Yt.reshape(*shape_rs, nto, nto)  # (c, i, k, σ, j, q)
     c_l, i_l, j_l, k_l = used
     i_l, sign = mirrored(i_l, c_l, grid.ix.size, R.half)
-    n_s = shape_rs[-1]
-    Z = Y[j_l, :, c_l, i_l, k_l, :].transpose(0, 2, 1).reshape(c_l.size, n_s * nto)
-    return np.ascontiguousarray(Z * sign[:, None] if R.half else Z)
+    Z = Yt[c_l, i_l, k_l, :, j_l, :].reshape(c_l.size, shape_rs[-1] * nto)
+    if R.half:
+        Z *= sign[:, None]
+    return Z
+
+
+_last = []  # [(responses, used, Z)]: the last unit synthesis (`unit_synthesis`)
+
+
+def unit_synthesis(grid: ContactGrid, R: Responses, used: tuple) -> np.ndarray:
+    """`synthesise` of the responses at Ē = 1 (read-only), kept for the next call with the
+    same responses and unknowns: the scenes of a scan in Ē or in a shell parameter on one
+    grid share it (Z/Ē is their Z)."""
+    if _last and _last[0][0] is R and all(np.array_equal(a, b) for a, b in
+                                           zip(_last[0][1], used, strict=True)):  # fmt: skip
+        return _last[0][2]
+    _last.clear()  # the old Z freed before the new one is made
+    Z = synthesise(grid, R, used)
+    Z.flags.writeable = False
+    _last.append((R, tuple(np.array(a) for a in used), Z))
+    return Z
