@@ -11,15 +11,21 @@
 SECTION_FORENSICS = "Which computation gives the paper's Figures 6, 7 and 10"
 FORENSICS = {"membrane": ["forensics/membrane", "forensics/membrane_summary"],
              "foundation": ["forensics/foundation", "forensics/foundation_summary"]}  # fmt: skip
+# the foundation's reads Figure 9's solves from the fields of the Figures 9-10 job
+# (model.foundation.forensics.figure_solve) instead of solving them again
+FORENSICS_VALUES = {"membrane": config, "foundation": FOUNDATION_VALUES}
+FORENSICS_INPUTS = {"membrane": [], "foundation": ["results/fields/figure9"]}
 for _section, _products in FORENSICS.items():
-    product_job(f"forensics/{_section}", _products)
+    product_job(f"forensics/{_section}", _products, FORENSICS_VALUES[_section])
 FIGURE_JOBS["forensics/membrane"] = Drawing("forensics_membrane", SECTION_FORENSICS, None)
+DRAWING_RULES["forensics/membrane"] = "figures_forensics"
 
 
 rule forensics_data:
     input:
         code=lambda w: SECTION_CODE[f"forensics_{w.section}"],
         cfg="results/config/forensics/{section}.json",
+        solves=lambda w: FORENSICS_INPUTS[w.section],
     params:
         products=lambda w: " ".join(FORENSICS[w.section]),
     output:

@@ -173,3 +173,34 @@ def test_membrane_study_on_a_small_configuration():
     own = summary[summary["closure"] == mf.OWN].iloc[0]
     assert own["max_abs_slack"] == 0.0 and own["gauge_spread"] < 1e-12
     assert np.isfinite(table.select_dtypes("number").to_numpy(float)).all()
+
+
+@pytest.mark.slow  # Figure 9 and the foundation's study on a coarse grid: about 10 s
+def test_foundation_study_reads_figure9s_solves_from_its_fields(tmp_path):
+    """With ``foundation.fields_dir`` holding the Figures 9-10 job's fields, the study reads
+    Figure 9's figure-grid solves from them (no solve: `solve_scene` is not called for them)
+    and its table is the one it makes solving them itself."""
+    import model.foundation.forensics as ff
+    from model.core.products import compute
+
+    cfg = copy.deepcopy(CONFIG)
+    cfg["foundation"]["numerics"].update(n_x_contact=4, n_theta_contact=12, n_r=9,
+                                         foundation_stretch=[2.0, 4.0], theta_width=0.05,
+                                         balance_rtol=0.2)  # fmt: skip
+    cfg["foundation"]["figure9"]["a0"] = [0.25, 0.5]
+    cfg["forensics"]["foundation"]["uniform_grids"] = [[4, 12]]
+    solved = compute("forensics/foundation", cfg)
+    cfg["foundation"]["fields_dir"] = str(tmp_path / "{figure}")
+    compute("figure9", cfg)  # writes the fields
+    ff._study.cache_clear()
+    ff.solve_scene.cache_clear()
+    calls = []
+    real = ff.solve_scene
+    ff.solve_scene = lambda scene, num: calls.append(num) or real(scene, num)
+    try:
+        read = compute("forensics/foundation", cfg)
+    finally:
+        ff.solve_scene = real
+    assert all(num.limiting_variant == "printed" or num.theta_width is None for num in calls)
+    assert len(calls) == 2 * 2  # the printed rows and the uniform grid, per a0
+    pd.testing.assert_frame_equal(read, solved, check_exact=False, rtol=1e-12)

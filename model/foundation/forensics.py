@@ -17,23 +17,27 @@ Readings (`READINGS`), each giving the grid sums (Σ ·)^{1/2} of the figures:
   finite differences, x and r uniform, N_r from the x-spacing), at each size.
 
 `foundation_table` gives the values per a₀, `foundation_summary` each reading's trend with
-thickness against the paper's ("increases").
+thickness against the paper's ("increases"). Figure 9's solves on the figure grid are read
+from the fields the Figures 9–10 job wrote (``foundation.fields_dir``: the load y, the
+traction, the measures; `model.foundation.products.save_fields`) where they are there, else
+solved here: the same numbers either way.
 """
 
 from __future__ import annotations
 
 import functools
 import json
+from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
 
 from model.core.parallel import run_all
 from model.core.theta_grid import theta_grid
-from model.foundation.contact import Solution, solve_scene
+from model.foundation.contact import solve_scene
 from model.foundation.contact_grid import ContactGrid
 from model.foundation.grid import numerics_shape
-from model.foundation.products import measures, numerics, scenes
+from model.foundation.products import SAVED_MEASURES, fields_file, measures, numerics, scenes
 from model.foundation.reduction import load_sources
 from model.foundation.responses import mirrored, mode_responses
 from model.foundation.scene import Numerics
@@ -42,7 +46,7 @@ MEASURES = ("total_displacement", "total_shear", "total_stress")
 PAPER_TREND = "increases"  # (iii), (iv), Figure 10: each grows with the thickness
 
 
-def surface_displacement(sol: Solution, num: Numerics) -> np.ndarray:
+def surface_displacement(sol, num: Numerics) -> np.ndarray:
     """u^i at every node of r = a, shape (3, N_x, N_θ): the foundation's response to the load
     y the shell passes to it, u(j) = Σ_m w_m Re(V[j, m] Σ_σ S_m[·, σ] (V⁻¹y_σ)_m)/Ē (as
     `model.foundation.responses.synthesise`, at every x- and θ-node of r = a, from the
@@ -69,10 +73,27 @@ def _sum(values) -> float:
     return float(np.sqrt(abs(np.sum(values))))
 
 
-def _figure_grid_readings(sol: Solution, num: Numerics) -> dict:
-    """{reading: {measure: value}} of ``omega``, ``whole_surface``, ``covariant_squares``."""
-    a = sol.scene.a
+def figure_solve(cfg: dict, a0: float, scene, num: Numerics):
+    """Figure 9's solve of ``scene`` on the figure grid: what the readings use of it (scene,
+    shape, load, traction and `SAVED_MEASURES`), from its fields file if there is one (the
+    Figures 9–10 job's), else solved."""
+    path = fields_file(cfg, "figure9", a0)
+    if path is not None and path.is_file():
+        with np.load(path) as f:
+            return SimpleNamespace(scene=scene, shape=tuple(int(n) for n in f["shape"]),
+                                   load=f["load"], traction=f["traction"],
+                                   **{k: f[k].item() for k in SAVED_MEASURES})  # fmt: skip
+    sol = solve_scene(scene, num)
     m = measures(sol)
+    return SimpleNamespace(scene=scene, shape=sol.shape, load=sol.load, traction=sol.traction,
+                           **{k: m[k] for k in SAVED_MEASURES})  # fmt: skip
+
+
+def _figure_grid_readings(sol, num: Numerics) -> dict:
+    """{reading: {measure: value}} of ``omega``, ``whole_surface``, ``covariant_squares`` of a
+    `figure_solve`."""
+    a = sol.scene.a
+    m = vars(sol)
     u = surface_displacement(sol, num)
     t1, t2, t3 = sol.traction
     return {
@@ -83,7 +104,7 @@ def _figure_grid_readings(sol: Solution, num: Numerics) -> dict:
     }
 
 
-def _rows(reading: str, a0: float, values: dict, sol: Solution) -> list[dict]:
+def _rows(reading: str, a0: float, values: dict, sol) -> list[dict]:
     n_x, n_theta, n_r = sol.shape
     how = {"limiting_fraction": sol.limiting_fraction, "cycle_nodes": sol.cycle_nodes,
            "multiplier_violation": sol.multiplier_violation, "grid": f"{n_x}x{n_theta}x{n_r}"}
@@ -101,7 +122,7 @@ def _task(cfg_json: str, family: str) -> list[dict]:
         num = numerics(cfg, "figure9")
         printed = num.but(limiting_variant="printed")
         for a0, scene in scenes(cfg, "figure9"):
-            sol = solve_scene(scene, num)
+            sol = figure_solve(cfg, a0, scene, num)
             for reading, values in _figure_grid_readings(sol, num).items():
                 rows += _rows(reading, a0, values, sol)
             sol = solve_scene(scene, printed)

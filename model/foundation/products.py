@@ -84,18 +84,35 @@ def measures(sol: Solution) -> dict[str, float]:
     }
 
 
+SAVED_MEASURES = ("total_displacement", "total_shear", "total_stress", "limiting_fraction",
+                  "cycle_nodes", "multiplier_violation")  # fmt: skip
+
+
 def save_fields(sol: Solution, path: Path) -> None:
-    """The fields on ω̄ (r = a) of one scene as .npz, for the notebook."""
+    """The fields on ω̄ (r = a) of one scene as .npz, for the notebook, with the load y the
+    shell passes to the foundation and the `SAVED_MEASURES` (the forensic study reads Figure
+    9's solves from them: `model.foundation.forensics`)."""
     path.parent.mkdir(parents=True, exist_ok=True)
     s = sol.scene
+    m = measures(sol)
     np.savez_compressed(
         path,
         x=sol.x, theta=sol.theta, u=sol.u, traction=sol.traction,
         shear=np.sqrt(np.abs(sol.shear_squared)), stress=np.sqrt(np.abs(sol.stress_squared)),
         displacement=np.sqrt(np.abs(sol.displacement_squared)), indicator=sol.indicator,
         limiting=sol.limiting, multiplier=sol.multiplier, shape=np.array(sol.shape),
-        E_bar=s.E_bar, a0=s.a0, nu_F=s.nu_F,
+        E_bar=s.E_bar, a0=s.a0, nu_F=s.nu_F, load=sol.load,
+        **{k: m[k] for k in SAVED_MEASURES},
     )  # fmt: skip
+
+
+def fields_file(cfg: dict, figure: str, value: float) -> Path | None:
+    """The .npz of one scene of ``figure`` in ``foundation.fields_dir`` (None if unset)."""
+    fields_dir = cfg["foundation"]["fields_dir"]
+    if not fields_dir:
+        return None
+    first = COLUMNS[figure][0]
+    return Path(fields_dir.format(figure=figure)) / f"{figure}_{first}_{value:g}.npz"
 
 
 COLUMNS = {
@@ -149,7 +166,7 @@ def figure_table(cfg: dict, figure: str) -> pd.DataFrame:
     rows = [{first: v, **{k: measures(sol)[k] for k in cols + DIAGNOSTICS}} for v, sol in solved]
     if fields_dir:  # only after every scene has converged; "{figure}" names the figure
         for v, sol in solved:
-            save_fields(sol, Path(fields_dir.format(figure=figure)) / f"{figure}_{first}_{v:g}.npz")
+            save_fields(sol, fields_file(cfg, figure, v))
     return pd.DataFrame(rows)
 
 
