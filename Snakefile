@@ -34,7 +34,8 @@ PAPER_OUTPUTS = []
 NOTEBOOK_INPUTS = {}  # notebook name -> data and results files it reads
 NOTEBOOK_SECTIONS = {}  # notebook name -> config sections it reads
 JOB_CONFIGS = {}  # job -> the configuration it reads (results/config/<job>.json)
-FIGURE_JOBS = {}  # job -> how rule figure draws results/<job>.csv (Drawing, rules/common.smk)
+FIGURE_JOBS = {}  # job -> how results/<job>.csv is drawn (Drawing, rules/common.smk)
+DRAWING_RULES = {}  # job -> the rule drawing it: one per paper section (or its variants)
 
 
 include: "rules/common.smk"
@@ -61,9 +62,8 @@ rule all:
     default_target: True
 
 
-localrules:  # a file of configuration, and the drawings: seconds each, on the submitting node
+localrules:  # a file of configuration: a fraction of a second, on the submitting node
     job_config,
-    figure,
 
 
 rule job_config:
@@ -86,32 +86,52 @@ rule job_config:
         "rules/scripts/write_params.py"
 
 
-rule figure:
-    # results/<job>.png and .pdf from results/<job>.csv by figures/<script>.py (FIGURE_JOBS),
-    # the title's scene from the data job's configuration file
-    input:
-        data="results/{job}.csv",
-        code=lambda w: figure_code(FIGURE_JOBS[w.job].script),
-        cfg=lambda w: [drawing_config(FIGURE_JOBS[w.job])] if FIGURE_JOBS[w.job].config else [],
-    params:
-        script=lambda w: FIGURE_JOBS[w.job].script,
-        config=lambda w: shlex.join(["--config", drawing_config(FIGURE_JOBS[w.job])])
-        if FIGURE_JOBS[w.job].config else "",
-    output:
-        png=report("results/{job}.png", caption="rules/report/figure.rst",
-                   category=lambda w: FIGURE_JOBS[w.job].section, subcategory="figures"),
-        pdf="results/{job}.pdf",
-    wildcard_constraints:
-        job="|".join(sorted(FIGURE_JOBS)),
-    log:
-        "logs/{job}_figure.log",
-    benchmark:
-        "logs/benchmarks/figure/{job}_figure.tsv"
-    conda:
-        "envs/paper.yaml"
-    threads: 1
-    resources:
-        mem_mb=1000,
-    shell:
-        "python -m figures.{params.script} {input.data:q} {output.png:q} {output.pdf:q} "
-        "{params.config} 2> {log:q}"
+# The drawings: one job per group of DRAWING_RULES (a paper section, or its variants), each
+# drawing results/<job>.png and .pdf from results/<job>.csv by figures/<script>.py
+# (FIGURE_JOBS), the title's scene from the data job's configuration file, all in one process
+# (python -m figures: a process costs ~1.5 s of start-up, a drawing a fraction of that).
+def drawing_entry(job):
+    d = FIGURE_JOBS[job]
+    return [d.script, f"results/{job}.csv", [f"results/{job}.png", f"results/{job}.pdf"],
+            drawing_config(d) if d.config else None]
+
+
+def caption(job):
+    """The report's caption of a drawing: rules/report/figures/<figure>.rst."""
+    name = job.split("/")[-1] if job.startswith("variants/") else job.replace("/", "_")
+    return f"rules/report/figures/{name}.rst"
+
+
+DRAWINGS = {}  # rule -> the jobs it draws
+for _job in sorted(FIGURE_JOBS):
+    DRAWINGS.setdefault(DRAWING_RULES[_job], []).append(_job)
+
+for _rule, _jobs in DRAWINGS.items():
+
+    rule:
+        name:
+            _rule
+        input:
+            data=[f"results/{j}.csv" for j in _jobs],
+            code=sorted({"figures/__main__.py",
+                         *(c for j in _jobs for c in figure_code(FIGURE_JOBS[j].script))}),
+            cfg=sorted({drawing_config(FIGURE_JOBS[j]) for j in _jobs if FIGURE_JOBS[j].config}),
+        params:
+            drawings=json.dumps([drawing_entry(j) for j in _jobs]),
+        output:
+            png=[report(f"results/{j}.png", caption=caption(j), category=FIGURE_JOBS[j].section,
+                        subcategory="variants" if j.startswith("variants/") else "figures")
+                 for j in _jobs],
+            pdf=[f"results/{j}.pdf" for j in _jobs],
+        log:
+            f"logs/figures/{_rule}.log",
+        benchmark:
+            f"logs/benchmarks/{_rule}/{_rule}.tsv"
+        localrule: True  # seconds, on the submitting node
+        conda:
+            "envs/paper.yaml"
+        threads: 1
+        resources:
+            mem_mb=1000,
+        shell:
+            "python -m figures {params.drawings:q} 2> {log:q}"

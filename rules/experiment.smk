@@ -35,6 +35,7 @@ rule experiment_data:
 
 FIGURE_JOBS["figure3"] = Drawing("figure3", SECTION_2_1, None)
 FIGURE_JOBS["table1_extended"] = Drawing("table1_extended", SECTION_2_1, None)
+DRAWING_RULES.update(figure3="figures_2_1", table1_extended="figures_2_1")
 
 PAPER_OUTPUTS += [f"results/{n}.csv" for n in EXPERIMENT_PRODUCTS]
 PAPER_OUTPUTS += [f"results/{n}.{ext}" for n in ("figure3", "table1_extended")

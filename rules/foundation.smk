@@ -1,6 +1,6 @@
 # Section 3.3: the shell-membrane on the elastic foundation with static friction, Figures 8-10
 # and the grid-refinement study. Data: one job for Figure 8, one for Figures 9 and 10 together
-# (the same scenes, solved once); each figure drawn by rule figure.
+# (the same scenes, solved once); the figures drawn in one job (figures_3_3).
 # OPENBLAS_NUM_THREADS = threads: the dense LU of the reduced system must not oversubscribe
 # the cores when two jobs run at once.
 
@@ -15,6 +15,7 @@ product_job("figure9_figure10", ["figure9", "figure10"], FOUNDATION_VALUES)
 JOB_CONFIGS["foundation_grid_study"] = {"foundation": config["foundation"]}
 FIGURE_JOBS.update({name: Drawing(name, SECTION_3_3, "figure8" if name == "figure8"
                                    else "figure9_figure10") for name in FOUNDATION_FIGURES})
+DRAWING_RULES.update({name: "figures_3_3" for name in FOUNDATION_FIGURES})
 
 
 rule foundation_data:
@@ -67,10 +68,46 @@ rule foundation_data_a0:
         "--config {input.cfg:q} --out {output.csv9:q} --out {output.csv10:q} 2> {log:q}"
 
 
-rule foundation_grid_study:
+# The grid study: one job per figure (the studies of the figures are independent, so they run
+# side by side; the longest first), joined in the configuration's order
+GRID_STUDY_FIGURES = list(config["foundation"]["grid_study"])
+_SOLVES = {f: sum(len(g) for g in config["foundation"]["grid_study"][f].values())
+           for f in GRID_STUDY_FIGURES}  # fmt: skip
+# -9 for the figure with the most solves, one less for each next: the longest first
+GRID_STUDY_PRIORITY = {f: -9 - i for i, f in enumerate(sorted(GRID_STUDY_FIGURES,
+                                                               key=lambda f: -_SOLVES[f]))}
+for _figure in GRID_STUDY_FIGURES:
+    JOB_CONFIGS[f"grid_study/{_figure}"] = {"foundation": {**config["foundation"], "grid_study": {
+        _figure: config["foundation"]["grid_study"][_figure]}}}  # fmt: skip
+
+
+rule foundation_grid_study_figure:
     input:
         code=FOUNDATION_CODE + ["benchmarks/foundation_grid_study.py"],
-        cfg="results/config/foundation_grid_study.json",
+        cfg="results/config/grid_study/{figure}.json",
+    output:
+        temp("results/grid_study/{figure}.csv"),
+    wildcard_constraints:
+        figure="|".join(GRID_STUDY_FIGURES),
+    log:
+        "logs/grid_study/{figure}.log",
+    benchmark:
+        "logs/benchmarks/foundation_grid_study_figure/{figure}.tsv"
+    priority: lambda w: GRID_STUDY_PRIORITY[w.figure]
+    conda:
+        "../envs/paper.yaml"
+    threads: 1
+    resources:
+        mem_mb=3000,  # measured max RSS of the whole study on one job: 2.2 GB (x to n_x = 32)
+    shell:
+        "OPENBLAS_NUM_THREADS={threads} python benchmarks/foundation_grid_study.py "
+        "--config {input.cfg:q} --figure {wildcards.figure:q} --out {output:q} 2> {log:q}"
+
+
+rule foundation_grid_study:
+    input:
+        parts=[f"results/grid_study/{f}.csv" for f in GRID_STUDY_FIGURES],
+        code=[*CLI_CODE, "benchmarks/foundation_grid_study.py"],
     output:
         report("results/foundation_grid_study.csv", caption="report/grid_study.rst",
                category=SECTION_3_3, subcategory="grid study"),
@@ -78,15 +115,14 @@ rule foundation_grid_study:
         "logs/foundation_grid_study.log",
     benchmark:
         "logs/benchmarks/foundation_grid_study/foundation_grid_study.tsv"
-    priority: -9  # after the paper's outputs (0), first of the studies (-10): the longest job
     conda:
         "../envs/paper.yaml"
-    threads: 1  # 174 s on one thread, 158 s on two (2026-12-22): the second core does more
+    threads: 1
     resources:
-        mem_mb=3000,  # measured max RSS: 2.2 GB (x to n_x = 32, 2026-12-22)
+        mem_mb=1000,
     shell:
-        "OPENBLAS_NUM_THREADS={threads} python benchmarks/foundation_grid_study.py "
-        "--config {input.cfg:q} --out {output:q} 2> {log:q}"
+        "python benchmarks/foundation_grid_study.py --merge {input.parts:q} --out {output:q} "
+        "2> {log:q}"
 
 
 PAPER_OUTPUTS += [

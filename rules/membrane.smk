@@ -1,7 +1,7 @@
 # Section 2.3: the membrane on a rigid surface of revolution, Figures 4-7, the quoted values
 # and the sensitivity study: one data job per product, and the same for each variant of
 # membrane.variants (the numerics overrides merged by model.membrane.products.variant_config)
-# into results/variants/<v>/; each figure drawn by rule figure.
+# into results/variants/<v>/; the figures drawn in one job, the variants' in another.
 
 from model.membrane.products import variant_config as membrane_variant_config
 
@@ -28,6 +28,8 @@ FIGURE_JOBS.update({
     job: Drawing(name, SECTION_2_3, job.replace(name, "figure6_figure7") if name in CURVATURE
                  else job)
     for job, name in MEMBRANE_JOBS.items() if name != "values"})  # fmt: skip
+DRAWING_RULES.update({job: "figures_2_3_variants" if job.startswith("variants/") else "figures_2_3"
+                      for job in FIGURE_JOBS if job in MEMBRANE_JOBS})  # fmt: skip
 
 
 rule membrane_data:
