@@ -4,13 +4,17 @@ with that figure's numerics). Every measure of the figure tables, its relative c
 next finer grid of its sequence, the observed order of every three consecutive grids (on the
 row of the finest), the Richardson limit from the three finest grids and each grid's relative
 error against it (NaN where the three grids do not converge monotonically), and the time per
-solve.
+solve, on the ``machine`` with the ``blas_kernel`` of every row.
 
     python benchmarks/foundation_grid_study.py [--config config/config.yaml]
-        [--grids 10x60,10x120,...] --out results/foundation_grid_study.csv
+        [--grids 10x60,10x120,...] [--figure figure9] --out results/foundation_grid_study.csv
+    python benchmarks/foundation_grid_study.py --merge PART.csv... --out STUDY.csv
 
 ``--grids`` replaces every figure's ``foundation.grid_study`` by one sequence "custom"
-(n_x_contact x n_theta_contact, comma-separated; its order is taken in h_θ).
+(n_x_contact x n_theta_contact, comma-separated; its order is taken in h_θ). ``--figure``
+studies that figure alone: every column is computed per figure and sequence, so the figures'
+tables, made side by side (the workflow's jobs), joined by ``--merge`` in the order given are
+the whole study's table.
 """
 
 import logging
@@ -19,13 +23,15 @@ import time
 
 import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import numpy as np
+import pandas as pd
 
 from model.__main__ import guarded
+from model.core import blas
 from model.core import config as configuration
 from model.core.command_line import Parser
 from model.core.convergence import observed_order, richardson_limit
 from model.core.errors import ParameterError
-from model.core.files import write_csv
+from model.core.files import read_table, write_csv
 from model.foundation.products import grid_study
 
 ORDER_OF = ("displacement_l2", "shear_l2", "stress_l2", "displacement_l2_band", "shear_l2_band",
@@ -58,9 +64,16 @@ def main(argv=None) -> int:
     parser = Parser(description=__doc__)
     parser.add_argument("--config", default="config/config.yaml", help="YAML or JSON")
     parser.add_argument("--grids", help="grids replacing foundation.grid_study: 10x30,20x60,...")
+    parser.add_argument("--figure", help="the study of this figure alone (figure8, ...)")
+    parser.add_argument("--merge", nargs="+", metavar="PART.csv",
+                        help="join the tables of --figure runs (no solve)")
     parser.add_argument("--out", required=True)
     args = parser.parse_args(argv)
     arguments.out(parser, args.out)
+    if args.merge:
+        if args.figure or args.grids:
+            parser.error("--merge: joins finished tables, without --figure or --grids")
+        return parser.checked(merge, args.merge, args.out)
     logging.basicConfig(level=logging.INFO, stream=sys.stderr,
                         format="%(asctime)s %(name)s: %(message)s", datefmt="%H:%M:%S")
     return guarded(study, args)  # a model error: one line, the CLI's exit status
@@ -79,12 +92,28 @@ def study(args) -> int:
                                  "comma-separated, e.g. 10x60,20x60") from None  # fmt: skip
         custom = {figure: {"custom": grids} for figure in cfg["foundation"]["grid_study"]}
         cfg = {**cfg, "foundation": {**cfg["foundation"], "grid_study": custom}}
+    if args.figure is not None:
+        studied = cfg["foundation"]["grid_study"]
+        if args.figure not in studied:
+            raise ParameterError(f"--figure {args.figure!r}: foundation.grid_study has "
+                                 f"{', '.join(studied)}")  # fmt: skip
+        only = {args.figure: studied[args.figure]}
+        cfg = {**cfg, "foundation": {**cfg["foundation"], "grid_study": only}}
     start = time.perf_counter()
     table = grid_study(cfg)
     add_orders(table)
-    write_csv(table, args.out)
+    write_csv(table.assign(machine=blas.machine(), blas_kernel=blas.kernel()), args.out)
     print(f"grid study written to {args.out} in {time.perf_counter() - start:.1f} s",
           file=sys.stderr)  # fmt: skip
+    return 0
+
+
+def merge(parts: list[str], out: str) -> int:
+    """The tables of ``parts`` (one figure each) joined in that order into ``out``."""
+    tables = [read_table(p, "--merge") for p in parts]
+    if any(list(t.columns) != list(tables[0].columns) for t in tables):
+        raise ParameterError("--merge: the tables' columns differ (not one study's parts)")
+    write_csv(pd.concat(tables, ignore_index=True), out)
     return 0
 
 

@@ -305,7 +305,7 @@ if forensic is not None:
 # ## Work against precision: finite differences and Chebyshev collocation
 #
 # `results/work_precision/membrane.csv` (`benchmarks/work_precision.py`, `snakemake --cores 2
-# work_precision`): per scene (a barrel, a saddle, law (8) on the cylinder) and method, the
+# benchmarks`): per scene (a barrel, a saddle, law (8) on the cylinder) and method, the
 # run time of a single-threaded solve (the median of repeated solves, from the default
 # initial guess) against the error of ν_F, the reference being the finest value of a
 # collocation sequence (for law (8) the finest of second-order differences, whose sequence
@@ -319,7 +319,9 @@ if forensic is not None:
 # law (8), singular where u = 0, gains from none of them and keeps second order.
 
 # %%
-wp = RESULTS / "work_precision" / "membrane.csv"
+wp = RESULTS / "work_precision" / "membrane.csv"  # a `snakemake --cores 2 benchmarks` run's
+if not wp.exists():  # else the committed one's (benchmarks/results/: machine and BLAS kernels)
+    wp = Path("benchmarks") / "results" / "work_precision" / "membrane.csv"
 if wp.exists():
     from figures.work_precision import draw as draw_wp  # noqa: E402
 
@@ -328,7 +330,7 @@ if wp.exists():
     print(work[["scene", "method", "grid", "seconds", "error", "resolved",
                 "operating_point"]].to_string(index=False))  # fmt: skip
 else:
-    print(f"({wp} not found: run `snakemake --cores 2 work_precision`)")
+    print(f"({wp} not found: run `snakemake --cores 2 benchmarks`)")
 
 # %% [markdown]
 # ```{glue:figure} work_precision_membrane

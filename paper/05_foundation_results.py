@@ -351,7 +351,9 @@ else:
 # edges only where θ is clustered too (the errata, Section 3.3, give the measurements).
 
 # %%
-wp = RESULTS / "work_precision" / "foundation.csv"
+wp = RESULTS / "work_precision" / "foundation.csv"  # a `snakemake --cores 2 benchmarks` run's
+if not wp.is_file():  # else the committed one's (benchmarks/results/: machine and BLAS kernels)
+    wp = Path("benchmarks") / "results" / "work_precision" / "foundation.csv"
 if wp.is_file():
     from figures.work_precision import draw as draw_wp
 
@@ -360,7 +362,7 @@ if wp.is_file():
     print(work[["scene", "measure", "method", "grid", "seconds", "error", "reference_error",
                 "operating_point"]].to_string(index=False))  # fmt: skip
 else:
-    print(f"({wp} not present: run `snakemake --cores 2 work_precision`)")
+    print(f"({wp} not present: run `snakemake --cores 2 benchmarks`)")
 
 # %% [markdown]
 # ```{glue:figure} work_precision_foundation

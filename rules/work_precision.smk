@@ -1,6 +1,10 @@
 # Run time against error (Sections 2.3 and 3.3): benchmarks/work_precision.py, one job per
-# section, single-threaded; drawn by rule figure. Timings, so benchmarks: not in the
-# regression suite. Low priority: the paper's figures come first.
+# section, single-threaded, drawn with the other drawings. Timings of the machine, so
+# benchmark data, outside the default run: `snakemake --cores 2 benchmarks`. The tables of
+# its latest run on this project's machine are committed (benchmarks/results/work_precision/,
+# with the machine and the BLAS kernels in every row); the notebooks read them, or a fresh
+# run's results/work_precision/ where there is one. Its error columns are regressed on the
+# small configuration (tests/test_work_precision.py).
 
 WORK_PRECISION = ["membrane", "foundation"]
 for _section in WORK_PRECISION:
@@ -11,6 +15,7 @@ for _section in WORK_PRECISION:
     FIGURE_JOBS[f"work_precision/{_section}"] = Drawing(
         "work_precision", "Work against precision", None
     )
+    DRAWING_RULES[f"work_precision/{_section}"] = "figures_work_precision"
 
 
 rule work_precision_data:
@@ -37,14 +42,16 @@ rule work_precision_data:
         "--config {input.cfg:q} --out {output:q} 2> {log:q}"
 
 
-rule work_precision:
+rule benchmarks:
     input:
         [f"results/work_precision/{s}.{ext}" for s in WORK_PRECISION for ext in ("csv", "png", "pdf")],
 
 
-PAPER_OUTPUTS += rules.work_precision.input
+localrules:
+    benchmarks,
+
 
 NOTEBOOK_INPUTS["04_membrane_results"] += ["figures/work_precision.py",
-                                           "results/work_precision/membrane.csv"]
+                                           "benchmarks/results/work_precision/membrane.csv"]
 NOTEBOOK_INPUTS["05_foundation_results"] += ["figures/work_precision.py",
-                                             "results/work_precision/foundation.csv"]
+                                             "benchmarks/results/work_precision/foundation.csv"]
