@@ -89,19 +89,8 @@ rule job_config:
 # The drawings: one job per group of DRAWING_RULES (a paper section, or its variants), each
 # drawing results/<job>.png and .pdf from results/<job>.csv by figures/<script>.py
 # (FIGURE_JOBS), the title's scene from the data job's configuration file, all in one process
-# (python -m figures: a process costs ~1.5 s of start-up, a drawing a fraction of that).
-def drawing_entry(job):
-    d = FIGURE_JOBS[job]
-    return [d.script, f"results/{job}.csv", [f"results/{job}.png", f"results/{job}.pdf"],
-            drawing_config(d) if d.config else None]
-
-
-def caption(job):
-    """The report's caption of a drawing: rules/report/figures/<figure>.rst."""
-    name = job.split("/")[-1] if job.startswith("variants/") else job.replace("/", "_")
-    return f"rules/report/figures/{name}.rst"
-
-
+# (python -m figures: a process costs ~1.5 s of start-up, a drawing a fraction of that);
+# drawing_entry and drawing_caption: rules/common.smk.
 DRAWINGS = {}  # rule -> the jobs it draws
 for _job in sorted(FIGURE_JOBS):
     DRAWINGS.setdefault(DRAWING_RULES[_job], []).append(_job)
@@ -119,8 +108,9 @@ for _rule, _jobs in DRAWINGS.items():
         params:
             drawings=json.dumps([drawing_entry(j) for j in _jobs]),
         output:
-            png=[report(f"results/{j}.png", caption=caption(j), category=FIGURE_JOBS[j].section,
-                        subcategory="variants" if j.startswith("variants/") else "figures")
+            png=[report(f"results/{j}.png", caption=drawing_caption(j),
+                        category=FIGURE_JOBS[j].section,
+                        subcategory="variants" if j.startswith("variants") else "figures")
                  for j in _jobs],
             pdf=[f"results/{j}.pdf" for j in _jobs],
         log:

@@ -1,5 +1,7 @@
 # Functions shared by every rules file; the code lists of the rules are in rules/code.py.
 
+from pathlib import PurePosixPath
+
 import psutil
 
 from model.core.products import PRODUCTS
@@ -31,3 +33,17 @@ def end_jobs_on_interrupt(signum, frame):
 def drawing_config(drawing):
     """The configuration file of the data job whose scene a drawing's title states."""
     return f"results/config/{drawing.config}.json"
+
+
+def drawing_entry(job):
+    """What `python -m figures` draws for ``job``: [script, data, outputs, configuration]."""
+    d = FIGURE_JOBS[job]
+    return [d.script, f"results/{job}.csv", [f"results/{job}.png", f"results/{job}.pdf"],
+            drawing_config(d) if d.config else None]
+
+
+def drawing_caption(job):
+    """The report's caption of a drawing: rules/report/figures/<figure>.rst."""
+    parts = PurePosixPath(job).parts
+    name = parts[-1] if parts[0] == "variants" else "_".join(parts)
+    return f"rules/report/figures/{name}.rst"

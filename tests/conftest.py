@@ -1,25 +1,42 @@
-"""Shared by the test modules: every data product of the default configuration computed at
-most once per session (the regression test and tests/test_stress.py read the same stress
-tables, minutes of solves), and the products slow enough for the ``slow`` marker."""
+"""Shared by the test modules: every product made once per test session, by the workflow.
 
+- ``product_table``: the data products of the default configuration, read from this
+  repository's results/ (`workflow_files`) after one Snakemake run on both cores makes the
+  ones the selected tests read (the ``products`` mark); nothing to do when Snakemake reports
+  them up to date (after `scripts/reproduce`). Snakemake, not the tests, decides what is
+  stale: a product is remade when its code, configuration or inputs changed (the rules'
+  inputs, rules/code.py).
+- ``small_workflow``: a scratch copy of the repository with the whole workflow and the site
+  built on the small configuration (tests/small_config.py, ``--configfile small.yaml``), for
+  the site, report, cluster and workflow tests; a test that changes files works on its own
+  copy (`copy_of`).
+
+Each is built by the first worker that asks for it, under a lock, and read by the others.
+The xdist groups (scripts/test runs ``pytest -n 2 --dist loadgroup``) are computed: a test
+runs in the group of its ``xdist_group`` mark, the tests reading ``product_table`` in one group
+(the worker waiting for the Snakemake run would be idle otherwise), else its module's; the
+groups are scheduled longest first by their durations in the last run (pytest's cache),
+groups never timed by their number of slow tests.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import io
+import os
+import shutil
+import subprocess
+import sys
+from collections import Counter
 from pathlib import Path
 
+import pandas as pd
 import pytest
 import yaml
 
-from model.core.products import compute
-
 ROOT = Path(__file__).parents[1]
-# measured in the regression test (one core): the stress tables 56 s and 85 s, the chart
-# (two arcs, 64 2-D solves and 8 holdouts: about 60 s, shared by its two products), the figure
-# products 5-20 s each (Figures 9 and 10 share their solves), the forensic study ~1000 scenes
-# (minutes; its two membrane and two foundation products share one computation each); the
-# others below 1 s
-SLOW_PRODUCTS = ("stress/membrane", "stress/foundation", "figure6", "figure7", "figure8",
-                 "figure9", "figure10", "values", "forensics/membrane",
-                 "forensics/membrane_summary", "forensics/foundation",
-                 "forensics/foundation_summary", "chart/nodes",
-                 "chart/interpolation_error")  # fmt: skip
+PRODUCTS_GROUP = "the workflow's products"
+DURATIONS = "skin_fabric_friction/group_durations"  # pytest's cache: seconds per group
 
 
 def load_config() -> dict:
@@ -27,43 +44,136 @@ def load_config() -> dict:
         return yaml.safe_load(f)
 
 
+def pytest_configure(config):
+    config.addinivalue_line("markers", "products(*names): the tests reads these products of "
+                            "the default configuration through product_table")  # fmt: skip
+
+
+def shared_dir(tmp_path_factory) -> Path:
+    """A folder of this test session shared by its xdist workers."""
+    base = tmp_path_factory.getbasetemp()
+    return base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
+
+
+def once(tmp_path_factory, name: str, build) -> str:
+    """``build()`` (returning "ok" or what failed) run once per test session whatever the
+    number of workers; its result."""
+    shared = shared_dir(tmp_path_factory)
+    done = shared / f"{name}.done"
+    with open(shared / f"{name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not done.exists():
+            done.write_text(build())
+    return done.read_text()
+
+
+def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    return subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", *args],
+                          cwd=workdir, capture_output=True, text=True, env=env)  # fmt: skip
+
+
+def outcome(result: subprocess.CompletedProcess, what: str) -> str:
+    if result.returncode == 0:
+        return "ok"
+    return f"{what} failed:\n{result.stdout[-4000:]}{result.stderr[-4000:]}"
+
+
+def workflow_files(name: str) -> list[str]:
+    """The files the workflow writes product ``name`` to: results/<name>.csv, except the
+    chart's nodes, one table per arc (results/chart/arc<deg>.csv, in ``chart.arcs_deg``'s
+    order, rules/chart.smk)."""
+    if name == "chart/nodes":
+        from model.membrane.chart import arc_name
+
+        return [f"results/chart/arc{arc_name(a)}.csv" for a in load_config()["chart"]["arcs_deg"]]
+    return [f"results/{name}.csv"]
+
+
+def read_product(name: str) -> pd.DataFrame:
+    """Product ``name`` as the workflow wrote it (its tables joined, read as one CSV)."""
+    tables = [pd.read_csv(ROOT / f) for f in workflow_files(name)]
+    if len(tables) == 1:
+        return tables[0]
+    joined = pd.concat(tables, ignore_index=True).to_csv(index=False)
+    return pd.read_csv(io.StringIO(joined))
+
+
+def products_read(items) -> list[str]:
+    """The products the selected tests read (their ``products`` marks)."""
+    names = {n for item in items for mark in item.iter_markers("products") for n in mark.args}
+    return sorted(names)
+
+
 @pytest.fixture(scope="session")
-def product_table():
-    """``product_table(name)``: product ``name`` on config/config.yaml, computed on first use
-    (do not modify the table returned)."""
-    config, tables = load_config(), {}
+def product_table(request, tmp_path_factory):
+    """``product_table(name)``: product ``name`` on config/config.yaml, read from results/
+    (a table the test must not modify)."""
+    from model.core.products import PRODUCTS
+
+    names = products_read(request.session.items)
+    unknown = sorted(set(names) - set(PRODUCTS))
+    assert not unknown, f"products marks name no product: {unknown}"
+    targets = [f for n in names for f in workflow_files(n)]
+    status = once(tmp_path_factory, "products",
+                  lambda: outcome(snakemake(ROOT, *targets), "snakemake " + " ".join(targets)))
+    if status != "ok":
+        pytest.fail(status)
+    tables = {}
 
     def table(name):
+        assert name in names, f"{name}: read by a test without its products mark"
         if name not in tables:
-            tables[name] = compute(name, config)
+            tables[name] = read_product(name)
         return tables[name]
 
     return table
 
 
-# -- two workers: scripts/test runs ``pytest -n 2 --dist loadgroup`` -------------------------
-# A group runs in one worker: a module's tests (its module fixtures are built once), a product's
-# regression with the tests reading the same computation (products sharing one computation are
-# one group), the stress tables with tests/test_stress.py. The heaviest groups go first, so the
-# two workers end together; durations measured on this 2-core machine, s.
-# (the foundation's forensic study reads Figure 9's solves on the figure grid: solve_scene's
-# cache)
-SHARED = {"figure6": "figure7", "figure10": "figure9",
-          "forensics/membrane_summary": "forensics/membrane",
-          "forensics/foundation": "figure9", "forensics/foundation_summary": "figure9",
-          "chart/interpolation_error": "chart/nodes"}  # fmt: skip
-HEAVIEST = ("tests/test_site.py",  # 215: the small workflow, the site, the report
-            "figure9",  # 140: Figures 9 and 10, the foundation's forensic study
-            "forensics/membrane",  # 95 (collocation; 196 with second-order differences)
-            "stress/foundation", "stress/membrane",  # 61, 51
-            "tests/test_cluster.py")  # 44
+SMALL_TARGETS = ("all", "docs", "benchmarks")
 
 
+@pytest.fixture(scope="session")
+def small_workflow(tmp_path_factory) -> Path:
+    """A scratch repository whose workflow (rule all), site and benchmark data were built on
+    the small configuration, given as ``--configfile small.yaml`` (read it, do not change
+    it)."""
+    from scratch import scratch_copy
+    from small_config import CONTACT_ANGLE_DEG, small_config
+
+    repo = shared_dir(tmp_path_factory) / "small_workflow" / "repo"
+
+    def build() -> str:
+        scratch_copy(repo.parent)
+        cfg = small_config()
+        cfg["experiment"]["contact_angle_deg"] = CONTACT_ANGLE_DEG
+        (repo / "small.yaml").write_text(yaml.safe_dump(cfg))
+        return outcome(snakemake(repo, *SMALL_TARGETS, "--configfile", "small.yaml"),
+                       "the small workflow")  # fmt: skip
+
+    status = once(tmp_path_factory, "small_workflow", build)
+    if status != "ok":
+        pytest.fail(status)
+    return repo
+
+
+def copy_of(repo: Path, parent: Path) -> Path:
+    """A copy of a built scratch repository (modification times kept: Snakemake finds it as
+    up to date as the original) under ``parent``."""
+    copy = parent / "repo"
+    shutil.copytree(repo, copy, symlinks=True)
+    return copy
+
+
+# -- two workers: the groups, longest first ---------------------------------------------------
 def group(item) -> str:
-    """The xdist group of a test: its own mark (a product's computation, test_regression.py
-    and test_stress.py), else its module."""
+    """The xdist group of a test (module docstring)."""
     mark = item.get_closest_marker("xdist_group")
-    return mark.args[0] if mark is not None else item.nodeid.split("::")[0]
+    if mark is not None:
+        return mark.args[0]
+    if item.get_closest_marker("products") is not None:
+        return PRODUCTS_GROUP
+    return item.nodeid.split("::")[0]
 
 
 def pytest_collection_modifyitems(config, items):
@@ -71,6 +181,28 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if item.get_closest_marker("xdist_group") is None:
             item.add_marker(pytest.mark.xdist_group(groups[id(item)]))
+        item.user_properties.append(("group", groups[id(item)]))
+    cache = getattr(config, "cache", None)  # None with -p no:cacheprovider
+    durations = cache.get(DURATIONS, {}) if cache is not None else {}
+    slow = Counter(groups[id(i)] for i in items if i.get_closest_marker("slow") is not None)
     first = {g: i for i, g in enumerate(dict.fromkeys(groups.values()))}
-    rank = {g: (HEAVIEST.index(g) if g in HEAVIEST else len(HEAVIEST), first[g]) for g in first}
+    rank = {g: (g not in durations, -durations.get(g, slow[g]), first[g]) for g in first}
     items.sort(key=lambda item: rank[groups[id(item)]])
+
+
+_timed: Counter = Counter()
+
+
+def pytest_runtest_logreport(report):
+    """The seconds of every group in this run (the controller's reports, with xdist)."""
+    group_name = dict(report.user_properties).get("group")
+    if group_name is not None:
+        _timed[group_name] += report.duration
+
+
+def pytest_sessionfinish(session):
+    cache = getattr(session.config, "cache", None)
+    if _timed and cache is not None and not os.environ.get("PYTEST_XDIST_WORKER"):
+        durations = cache.get(DURATIONS, {})
+        durations.update({g: round(s, 1) for g, s in _timed.items()})
+        cache.set(DURATIONS, durations)

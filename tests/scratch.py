@@ -9,14 +9,21 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).parents[1]
-LEFT_OUT = (".git", ".venv", "results", ".snakemake", "logs", ".cache", "__pycache__",
-            "*.egg-info")  # fmt: skip
+LEFT_OUT = (".git", ".venv", ".cache", "__pycache__", "*.egg-info")
+TOP_LEFT_OUT = ("results", ".snakemake", "logs")  # the workflow's, at the top only (not
+# benchmarks/results/, which is committed)
 
 
 def scratch_copy(parent: Path) -> Path:
     """The repository copied to ``parent/repo``."""
     copy = parent / "repo"
-    shutil.copytree(ROOT, copy, ignore=shutil.ignore_patterns(*LEFT_OUT))
+    patterns = shutil.ignore_patterns(*LEFT_OUT)
+
+    def ignore(directory, names):
+        top = set(TOP_LEFT_OUT) & set(names) if Path(directory) == ROOT else set()
+        return patterns(directory, names) | top
+
+    shutil.copytree(ROOT, copy, ignore=ignore)
     return copy
 
 

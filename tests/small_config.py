@@ -9,6 +9,9 @@ from pathlib import Path
 import yaml
 
 ROOT = Path(__file__).parents[1]
+# the shared small workflow's (tests/conftest.py), against the paper's 63.5: the site's tests
+# see that a --configfile reaches the jobs
+CONTACT_ANGLE_DEG = 60.0
 
 
 def small_config() -> dict:

@@ -1,9 +1,9 @@
 """The workflow on a cluster: Snakemake's real cluster-generic executor with a faked queue
 (profiles/fake-cluster: submit.sh runs each job on this machine in the background), on the
-small configuration's chart in scratch copies of the repository. One submission per chunk,
+small configuration's chart in a scratch copy of the repository. One submission per chunk,
 the executor polls the queue's status, a job the queue kills is submitted again (--retries),
-and the chart made so equals the local run's. And the SLURM profile gives every rule a
-runtime and a memory."""
+and the chart made so equals the local run's (the small workflow of tests/conftest.py). And the
+SLURM profile gives every rule a runtime and a memory."""
 
 import re
 from pathlib import Path
@@ -32,10 +32,9 @@ def submissions(queue: Path) -> list[tuple[str, int, str, str]]:
     return [(i, int(attempt), rule, outputs) for i, attempt, rule, outputs in rows]
 
 
-@pytest.mark.slow  # about 45 s: the chart run locally and on the fake cluster
-def test_chart_on_a_cluster_equals_the_local_run(tmp_path, monkeypatch):
-    local = small_copy(tmp_path / "local")
-    snakemake(local, "chart")
+@pytest.mark.slow  # about 25 s: the chart on the fake cluster
+def test_chart_on_a_cluster_equals_the_local_run(small_workflow, tmp_path, monkeypatch):
+    local = small_workflow
     remote = small_copy(tmp_path / "cluster")
     queue = tmp_path / "queue"
     monkeypatch.setenv("FAKE_CLUSTER_QUEUE", str(queue))

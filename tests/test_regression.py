@@ -1,7 +1,9 @@
 """Regression of every data file the workflow makes against its committed reference copy.
 
-Each product of model.core.products.PRODUCTS is recomputed on the default configuration and
-compared column by column with tests/reference/NAME.csv, with the tolerances stated (and
+Each product of model.core.products.PRODUCTS, as the workflow makes it on the default
+configuration (results/NAME.csv: one Snakemake run per test session makes every product the
+selected tests read, or finds it up to date; tests/conftest.py), is compared column by column
+with tests/reference/NAME.csv, with the tolerances stated (and
 justified) in tests/reference/tolerances.yaml. In a text column, a cell that is a number in
 both tables compares with the column's tolerance (the stress tables write their values as
 text, ``none`` where an error row has none); a column with ``words: true`` compares its words
@@ -15,11 +17,17 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from conftest import SHARED, SLOW_PRODUCTS
 
 from model.core.products import PRODUCTS
 
 REFERENCE = Path(__file__).parent / "reference"
+# products whose jobs take more than a few seconds (solves on the figure grids, the forensic
+# and stress studies, the chart): out of the edit-test tier (-m "not slow")
+SLOW_PRODUCTS = ("stress/membrane", "stress/foundation", "figure6", "figure7", "figure8",
+                 "figure9", "figure10", "values", "forensics/membrane",
+                 "forensics/membrane_summary", "forensics/foundation",
+                 "forensics/foundation_summary", "chart/nodes",
+                 "chart/interpolation_error")  # fmt: skip
 NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 
 
@@ -74,10 +82,9 @@ def same_text(ref: str, new: str, t: dict) -> bool:
 
 
 def product(name: str):
-    """The parameter of product ``name``: in the xdist group of its computation (shared with
-    the products and tests reading the same one, tests/conftest.py), slow if it is."""
-    marks = [pytest.mark.xdist_group(SHARED.get(name, name))]
-    return pytest.param(name, marks=marks + [pytest.mark.slow] * (name in SLOW_PRODUCTS))
+    """The parameter of product ``name``: reading it (tests/conftest.py), slow if it is."""
+    marks = [pytest.mark.products(name)] + [pytest.mark.slow] * (name in SLOW_PRODUCTS)
+    return pytest.param(name, marks=marks)
 
 
 @pytest.mark.parametrize("name", [product(n) for n in sorted(PRODUCTS)])
@@ -87,9 +94,27 @@ def test_product_matches_reference(name, product_table):
     tol = tolerances()
     assert name in tol, f"no tolerances for {name} in tests/reference/tolerances.yaml"
     computed = product_table(name)
-    # Round trip through CSV, as the workflow writes it, so dtypes match the reference.
-    computed = pd.read_csv(pd.io.common.StringIO(computed.to_csv(index=False)))
     problems = compare_tables(computed, pd.read_csv(reference_file), tol[name])
+    assert not problems, f"{name} differs from its reference copy:\n" + "\n".join(problems)
+
+
+# the work-precision tables' columns of the machine, not of the numerics
+TIMINGS = ["seconds", "platform", "cpus", "blas_threads", "machine", "blas_kernel"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("section", ["membrane", "foundation"])
+def test_work_precision_errors_match_reference(section, small_workflow):
+    """The work-precision study's values, references and errors (not its timings: the
+    machine's) as `snakemake benchmarks` makes them on the small configuration (the small
+    workflow of tests/conftest.py) against tests/reference/work_precision/<section>.csv."""
+    name = f"work_precision/{section}"
+    reference_file = REFERENCE / f"{name}.csv"
+    assert reference_file.is_file(), f"no {reference_file}: run scripts/update-references"
+    table = pd.read_csv(small_workflow / "results" / f"{name}.csv")
+    assert table["seconds"].gt(0).all() and table["blas_kernel"].notna().all()
+    computed = table.drop(columns=TIMINGS)
+    problems = compare_tables(computed, pd.read_csv(reference_file), tolerances()[name])
     assert not problems, f"{name} differs from its reference copy:\n" + "\n".join(problems)
 
 

@@ -16,9 +16,9 @@ from pathlib import Path
 
 import jupytext
 import pytest
-import yaml
-from scratch import planned_rules, scratch_copy, snakemake
-from small_config import small_config
+from conftest import copy_of
+from scratch import planned_rules, snakemake
+from small_config import CONTACT_ANGLE_DEG
 
 from docs.browser import check, chromium, screenshot
 from docs.claims import claims
@@ -29,7 +29,6 @@ ROOT = Path(__file__).parents[1]
 VERDICTS = re.compile(r"^(reproduced( \(not by [\w, ]+\))?|not reproduced|"
                       r"reproduced only by variant [\w, ]+|not assessed)$")  # fmt: skip
 NOTEBOOK_PAGES = sorted(p.stem for p in (ROOT / "paper").glob("[0-9][0-9]_*.py"))
-CONTACT_ANGLE_DEG = 60.0  # the small configuration's, against the paper's 63.5
 
 needs_graphviz = pytest.mark.skipif(
     shutil.which("dot") is None,
@@ -42,14 +41,10 @@ needs_chromium = pytest.mark.skipif(
 
 
 @pytest.fixture(scope="module")
-def workdir(tmp_path_factory) -> Path:
-    """A scratch repository whose site was built on the small configuration."""
-    copy = scratch_copy(tmp_path_factory.mktemp("site"))
-    cfg = small_config()
-    cfg["experiment"]["contact_angle_deg"] = CONTACT_ANGLE_DEG
-    (copy / "small.yaml").write_text(yaml.safe_dump(cfg))
-    snakemake(copy, "docs", "--configfile", "small.yaml")
-    return copy
+def workdir(small_workflow) -> Path:
+    """A scratch repository whose workflow and site were built on the small configuration
+    (tests/conftest.py: built once per test session)."""
+    return small_workflow
 
 
 @pytest.fixture(scope="module")
@@ -166,9 +161,12 @@ def test_no_substitution_left_unresolved(site):
 
 @pytest.mark.slow
 @needs_graphviz
-def test_a_changed_value_reaches_the_pages(workdir, site):
-    """Change the baseline ν_F in values.json and rebuild: the front page and notebook 04's
-    prose show the new number (they read it at build time), and nothing else reran."""
+def test_a_changed_value_reaches_the_pages(workdir, tmp_path):
+    """Change the baseline ν_F in values.json and rebuild (in a copy of the built repository):
+    the front page and notebook 04's prose show the new number (they read it at build time),
+    and nothing else reran."""
+    workdir = copy_of(workdir, tmp_path)
+    site = workdir / "results" / "site"
     path = workdir / "results" / "values.json"
     values = json.loads(path.read_text())
     row = values["baseline_nu_F"]
@@ -184,12 +182,12 @@ def test_a_changed_value_reaches_the_pages(workdir, site):
 
 @pytest.mark.slow
 @needs_graphviz
-def test_report_groups_every_figure_and_table_by_section(workdir, site):
+def test_report_groups_every_figure_and_table_by_section(workdir, tmp_path):
     """``snakemake --report``: every figure and table of the workflow, with its caption, under
-    its paper section (after ``snakemake all``: the report needs every file it shows)."""
-    snakemake(workdir, "all", "--configfile", "small.yaml")
-    snakemake(workdir, "--report", "results/report.html", "--configfile", "small.yaml")
-    report = (workdir / "results" / "report.html").read_text()
+    its paper section (the small workflow ran rule all: the report needs every file it
+    shows)."""
+    snakemake(workdir, "--report", str(tmp_path / "report.html"), "--configfile", "small.yaml")
+    report = (tmp_path / "report.html").read_text()
     for section in ("Section 2.1: Table 1 and Figure 3", "Section 2.3: the membrane",
                     "Section 3.3: the shell-membrane"):  # fmt: skip
         assert section in report, section

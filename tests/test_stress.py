@@ -1,12 +1,12 @@
 """The stability stress suite (results/stress/; model/core/stress.py, model/membrane/stress.py,
 model/foundation/stress.py).
 
-On the default configuration (slow: about 1 and 2 minutes, computed once per session with the
-regression test, tests/conftest.py) every scene ends in a checked result or a named error,
-one row per scene, no value NaN or inf, and the known limits were applied. On small sweeps
-(fast), each way a scene can end outside the two is recorded as such: a traceback, a result
-off the belt equation, a ν_F falling with τ_max, a broken Ē/h similarity, so that the slow
-test can fail."""
+On the default configuration (slow: about 1 and 2 minutes, made once per session by the
+workflow with the regression test's products, tests/conftest.py) every scene ends in a checked
+result or a named error, one row per scene, no value NaN or inf, and the known limits were
+applied. On small sweeps (fast), each way a scene can end outside the two is recorded as such:
+a traceback, a result off the belt equation, a ν_F falling with τ_max, a broken Ē/h
+similarity, so that the slow test can fail."""
 
 import copy
 import math
@@ -27,8 +27,7 @@ VALUES = {"membrane": ["method", "nu_F", "nu_F_error", "asymptotic", "max_strain
           "foundation": ["grid", *foundation_stress.VALUES]}  # fmt: skip
 NUMERIC = {"membrane": ["nu_F", "nu_F_error", "max_strain"],
            "foundation": list(foundation_stress.VALUES)}  # fmt: skip
-# each table in the worker computing it for the regression test (tests/conftest.py)
-SECTIONS = [pytest.param(s, marks=pytest.mark.xdist_group(f"stress/{s}")) for s in sorted(SCENES)]
+SECTIONS = [pytest.param(s, marks=pytest.mark.products(f"stress/{s}")) for s in sorted(SCENES)]
 
 
 @pytest.mark.slow
@@ -56,7 +55,7 @@ def test_a_value_is_a_finite_number_or_none(section, product_table):
 
 
 @pytest.mark.slow
-@pytest.mark.xdist_group("stress/membrane")
+@pytest.mark.products("stress/membrane")
 def test_membrane_results_passed_the_known_limits(product_table):
     """Every 2-D result at c = 0 was compared with the belt equation, every result at c = 0
     and ϱ = 0 with the capstan value, and every τ_max sweep with two results or more checked
@@ -71,7 +70,7 @@ def test_membrane_results_passed_the_known_limits(product_table):
 
 
 @pytest.mark.slow
-@pytest.mark.xdist_group("stress/foundation")
+@pytest.mark.products("stress/foundation")
 def test_foundation_results_passed_their_checks(product_table):
     t = product_table("stress/foundation")
     done = t[t["outcome"] == "result"]

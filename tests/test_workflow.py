@@ -1,8 +1,9 @@
 """The Snakemake workflow: lint-clean, idempotent, and rerunning exactly what a change touches.
 
-Runs in a scratch copy of the repository, on the Section 2.1 targets (cheap), so that the
-real results/ is untouched. The tests edit that copy in file order: an edit that touches a
-file leaves its mtime newer, so the raw-data edit comes last.
+Runs in a copy of the small workflow's scratch repository (tests/conftest.py: built once per
+session, with ``--configfile small.yaml``), on the Section 2.1 targets, so that the real
+results/ is untouched. The tests edit that copy in file order: an edit that touches a file
+leaves its mtime newer, so the raw-data edit comes last.
 """
 
 import os
@@ -12,6 +13,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import copy_of
 from scratch import ROOT, planned_rules, scratch_copy, snakemake
 
 # Snakemake on a scratch copy: 3-30 s per test (the notebook job and the SIGINT run longest)
@@ -21,19 +23,17 @@ TARGETS = [
     "results/figure3.png",
     "results/notebooks/01_capstan_experiment.ipynb",
 ]
-SECTION_2_1_RULES = {"job_config", "experiment_data", "figure", "notebook"}
+SECTION_2_1_RULES = {"job_config", "experiment_data", "figures_2_1", "notebook"}
 
 
 def planned_jobs(workdir: Path) -> set[str]:
     """The rules a dry run would execute for TARGETS."""
-    return planned_rules(workdir, *TARGETS)
+    return planned_rules(workdir, *TARGETS, "--configfile", "small.yaml")
 
 
 @pytest.fixture(scope="module")
-def workdir(tmp_path_factory) -> Path:
-    copy = scratch_copy(tmp_path_factory.mktemp("workflow"))
-    snakemake(copy, *TARGETS)
-    return copy
+def workdir(small_workflow, tmp_path_factory) -> Path:
+    return copy_of(small_workflow, tmp_path_factory.mktemp("workflow"))
 
 
 def test_lint():
@@ -44,10 +44,15 @@ def test_whole_dag_builds():
     """A dry run of the default target plans every rule (the DAG, params included, resolves:
     the foundation rules' "{figure}" directory once broke it, and --lint does not see that)."""
     planned = planned_rules(ROOT, "--forceall")
-    assert {"foundation_data", "foundation_data_a0", "foundation_grid_study", "job_config",
-            "membrane_data", "membrane_curvature_data", "experiment_data", "figure", "notebook",
-            "work_precision_data", "forensics_data", "chart_chunk", "chart_merge",
+    assert {"foundation_data", "foundation_data_a0", "foundation_grid_study",
+            "foundation_grid_study_figure", "job_config", "membrane_data",
+            "membrane_curvature_data", "experiment_data", "figures_2_1", "figures_2_3",
+            "figures_2_3_variants", "figures_3_3", "figures_forensics", "notebook",
+            "forensics_data", "chart_chunk", "chart_merge",
             "chart_error", "chart_figure"} <= planned, planned  # fmt: skip
+    assert "work_precision_data" not in planned  # benchmark data: `snakemake benchmarks`
+    assert {"work_precision_data", "figures_work_precision"} <= planned_rules(
+        ROOT, "--forceall", "benchmarks")
 
 
 def test_second_run_has_nothing_to_do(workdir):
@@ -61,12 +66,12 @@ def edit(path: Path, old: str, new: str) -> None:
 
 
 def test_changing_theta_reruns_exactly_section_2_1(workdir):
-    config = workdir / "config" / "config.yaml"
-    edit(config, "contact_angle_deg: 63.5", "contact_angle_deg: 60.0")
+    config = workdir / "small.yaml"
+    edit(config, "contact_angle_deg: 60.0", "contact_angle_deg: 63.5")
     try:
         assert planned_jobs(workdir) == SECTION_2_1_RULES
     finally:
-        edit(config, "contact_angle_deg: 60.0", "contact_angle_deg: 63.5")
+        edit(config, "contact_angle_deg: 63.5", "contact_angle_deg: 60.0")
     assert planned_jobs(workdir) == set()
 
 
@@ -74,7 +79,7 @@ def test_changing_the_figure_code_reruns_only_the_drawing(workdir):
     style = workdir / "figures" / "figure3.py"
     edit(style, "JITTER_G = 0.6", "JITTER_G = 0.7")
     jobs = planned_jobs(workdir)
-    assert "figure" in jobs and not {"job_config", "experiment_data"} & jobs
+    assert "figures_2_1" in jobs and not {"job_config", "experiment_data"} & jobs, jobs
 
 
 def test_changing_a_raw_reading_reruns_exactly_section_2_1(workdir):

@@ -19,30 +19,36 @@ default-resources:
   runtime: 60
   mem_mb: 1000
 set-resources:
+  benchmarks: {runtime: 60, mem_mb: 1000}  # not measured: the profile's value kept
   chart: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
-  chart_chunk: {runtime: 5, mem_mb: 600}  # measured: 12 jobs, longest 3.3 s, max_rss 217 MB
-  chart_error: {runtime: 5, mem_mb: 600}  # measured: 1 jobs, longest 2.8 s, max_rss 229 MB
-  chart_figure: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 4.8 s, max_rss 198 MB
-  chart_merge: {runtime: 5, mem_mb: 500}  # measured: 2 jobs, longest 1.2 s, max_rss 134 MB
+  chart_chunk: {runtime: 5, mem_mb: 600}  # not measured: the profile's value kept
+  chart_error: {runtime: 5, mem_mb: 600}  # not measured: the profile's value kept
+  chart_figure: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
+  chart_merge: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
   codegen: {runtime: 10, mem_mb: 2000}  # not measured: the profile's value kept
   docs: {runtime: 10, mem_mb: 2000}  # not measured: the profile's value kept
-  experiment_data: {runtime: 5, mem_mb: 500}  # measured: 3 jobs, longest 1.1 s, max_rss 130 MB
-  figure: {runtime: 5, mem_mb: 600}  # measured: 23 jobs, longest 14.0 s, max_rss 233 MB
+  experiment_data: {runtime: 5, mem_mb: 500}  # measured: 3 jobs, longest 22.9 s, max_rss 122 MB
+  figures_2_1: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 63.6 s, max_rss 132 MB
+  figures_2_3: {runtime: 6, mem_mb: 500}  # measured: 1 jobs, longest 100.3 s, max_rss 152 MB
+  figures_2_3_variants: {runtime: 13, mem_mb: 500}  # measured: 1 jobs, longest 240.6 s, max_rss 154 MB
+  figures_3_3: {runtime: 7, mem_mb: 500}  # measured: 1 jobs, longest 120.8 s, max_rss 153 MB
+  figures_forensics: {runtime: 60, mem_mb: 1000}  # not measured: the profile's value kept
+  figures_work_precision: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 18.7 s, max_rss 162 MB
   forensics: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
-  forensics_data: {runtime: 5, mem_mb: 1800}  # measured: 2 jobs, longest 86.2 s, max_rss 680 MB
-  foundation_data: {runtime: 5, mem_mb: 1000}  # measured: 1 jobs, longest 21.1 s, max_rss 386 MB
-  foundation_data_a0: {runtime: 5, mem_mb: 1000}  # measured: 1 jobs, longest 37.7 s, max_rss 394 MB
-  foundation_grid_study: {runtime: 10, mem_mb: 4100}  # measured: 1 jobs, longest 197.9 s, max_rss 1603 MB
-  job_config: {runtime: 5, mem_mb: 500}  # measured: 33 jobs, longest 0.2 s, max_rss 9 MB
-  membrane_curvature_data: {runtime: 5, mem_mb: 600}  # measured: 1 jobs, longest 7.1 s, max_rss 215 MB
-  membrane_curvature_data_law8: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 10.2 s, max_rss 143 MB
-  membrane_curvature_data_printed: {runtime: 5, mem_mb: 600}  # measured: 1 jobs, longest 8.1 s, max_rss 215 MB
-  membrane_data: {runtime: 5, mem_mb: 800}  # measured: 10 jobs, longest 6.8 s, max_rss 298 MB
-  notebook: {runtime: 5, mem_mb: 1500}  # measured: 5 jobs, longest 15.4 s, max_rss 566 MB
+  forensics_data: {runtime: 5, mem_mb: 1800}  # not measured: the profile's value kept
+  foundation_data: {runtime: 15, mem_mb: 900}  # measured: 1 jobs, longest 281.4 s, max_rss 342 MB
+  foundation_data_a0: {runtime: 29, mem_mb: 1100}  # measured: 1 jobs, longest 570.9 s, max_rss 439 MB
+  foundation_grid_study: {runtime: 10, mem_mb: 4100}  # not measured: the profile's value kept
+  foundation_grid_study_figure: {runtime: 60, mem_mb: 1000}  # not measured: the profile's value kept
+  job_config: {runtime: 5, mem_mb: 500}  # measured: 36 jobs, longest 1.9 s, max_rss 25 MB
+  membrane_curvature_data: {runtime: 6, mem_mb: 600}  # measured: 1 jobs, longest 110.8 s, max_rss 207 MB
+  membrane_curvature_data_law8: {runtime: 8, mem_mb: 500}  # measured: 1 jobs, longest 145.4 s, max_rss 136 MB
+  membrane_curvature_data_printed: {runtime: 6, mem_mb: 600}  # measured: 1 jobs, longest 119.9 s, max_rss 206 MB
+  membrane_data: {runtime: 5, mem_mb: 600}  # measured: 10 jobs, longest 86.4 s, max_rss 217 MB
+  notebook: {runtime: 5, mem_mb: 700}  # measured: 3 jobs, longest 34.4 s, max_rss 252 MB
   rulegraph: {runtime: 5, mem_mb: 1000}  # not measured: the profile's value kept
   stress: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
-  stress_data: {runtime: 5, mem_mb: 1800}  # measured: 2 jobs, longest 49.5 s, max_rss 709 MB
-  values_json: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 0.6 s, max_rss 84 MB
-  work_precision: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
-  work_precision_data: {runtime: 8, mem_mb: 3600}  # measured: 2 jobs, longest 145.1 s, max_rss 1415 MB
+  stress_data: {runtime: 5, mem_mb: 1800}  # not measured: the profile's value kept
+  values_json: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 10.9 s, max_rss 78 MB
+  work_precision_data: {runtime: 52, mem_mb: 3000}  # measured: 2 jobs, longest 1026.2 s, max_rss 1160 MB
   workflow_config: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept

@@ -193,3 +193,21 @@ chart/interpolation_error:
     max_relative_error: {rtol: 0.0, atol: 1.0e-7}
     median_relative_error: {rtol: 0.0, atol: 1.0e-7}
     stated_error_nu_F: {rtol: 0.0, atol: 3.0e-9}
+# The work-precision study on the small configuration (tests/small_config.py; `snakemake
+# benchmarks`), its timings left out (the machine's). Membrane: value and reference are nu_F
+# (Newton to 1e-11, atol 1e-9 as the membrane products); error = |value - reference| and
+# reference_error (a Richardson estimate, a difference over 2^p - 1 >= 1) are differences of
+# two such values: atol 2e-9. `resolved` (error > 3 reference errors) and the grids compare
+# exactly. Foundation: value and reference (a Richardson limit of three such values) as the
+# figures' measures, rtol 1e-9; error = |value/reference - 1| and the relative reference_error
+# move by at most twice that: atol 2e-9.
+work_precision/membrane:
+  default: {rtol: 0.0, atol: 1.0e-9}
+  columns:
+    error: {rtol: 0.0, atol: 2.0e-9}
+    reference_error: {rtol: 0.0, atol: 2.0e-9}
+work_precision/foundation:
+  default: {rtol: 1.0e-9, atol: 0.0}
+  columns:
+    error: {rtol: 0.0, atol: 2.0e-9}
+    reference_error: {rtol: 0.0, atol: 2.0e-9}
