@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import os
 import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -141,8 +142,8 @@ def setup(where: Path, env: dict, logs: Path) -> list[dict]:
     rows.append(row("system_packages_s", seconds, "s", "bash scripts/install-system-packages"))
     seconds, _ = timed(["bash", "scripts/setup-env"], where, env, logs / "setup-env.log")
     rows.append(row("environment_s", seconds, "s", "bash scripts/setup-env in the fresh clone"))
-    _, out = timed(["bash", "-c", f"source scripts/setup-env >/dev/null && python -c {KERNEL!r}"],
-                   where, env, logs / "kernel.log")  # fmt: skip
+    _, out = timed(["bash", "-c", "source scripts/setup-env >/dev/null && python -c "
+                    + shlex.quote(KERNEL)], where, env, logs / "kernel.log")  # fmt: skip
     print(f"BLAS kernels: {out.strip()}", flush=True)
     return rows + [{"measure": "blas_kernel", "value": out.strip(), "unit": "", "aim": None,
                     "met": None, "how": "OpenBLAS's core name after scripts/setup-env"}]
