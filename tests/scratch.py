@@ -37,8 +37,9 @@ def snakemake(workdir: Path, *args: str) -> str:
 
 
 def planned_rules(workdir: Path, *args: str) -> set[str]:
-    """The rules a dry run (``snakemake -n ARGS``) would execute."""
-    out = snakemake(workdir, "-n", *args)
+    """The rules a dry run (``snakemake -n ARGS``) would execute (without the working
+    directory's lock: the products' run of tests/conftest.py may hold it)."""
+    out = snakemake(workdir, "-n", "--nolock", *args)
     if "Nothing to be done" in out:
         return set()
     table = out.split("Job stats:")[1]
