@@ -29,7 +29,8 @@ from model.core.files import write_csv
 from model.foundation.products import grid_study
 
 ORDER_OF = ("displacement_l2", "shear_l2", "stress_l2", "displacement_l2_band", "shear_l2_band",
-            "stress_l2_band", "shear_resultant")  # fmt: skip
+            "stress_l2_band", "shear_resultant", "normal_l2", "normal_l2_band",
+            "normal_resultant")  # fmt: skip
 
 
 def add_orders(table) -> None:

@@ -6,12 +6,17 @@ region"), at the grid nodes of ω̄:
 
 - total displacement  (Σ_{Δx¹,Δx²} u_i u^i)^{1/2}  and  ‖u‖_{L²(ω)} = (∫_ω u_i u^i dω)^{1/2},
 - total shear         |Σ T³_α T^α_3|^{1/2}        and  (∫_ω T³_α T^α_3 dω)^{1/2},
+- total normal stress |Σ (T³_3)²|^{1/2}           and  (∫_ω (T³_3)² dω)^{1/2},
 - total stress        |Σ T³_i T^i_3|^{1/2}        and  (∫_ω T³_i T^i_3 dω)^{1/2},
 
-dω = a dx dθ, trapezoidal rule. The sums grow with the number of nodes; the L² norms are the
-grid-independent quantities. Converging measures beside them: the same norms over ω less a band
-of ``band_fraction`` of each side's extent along ∂ω (``*_l2_band``), and the resultant shear
-force |∫_ω (T³₁ e_x + a⁻¹T³₂ e_θ) dω| (``shear_resultant``).
+dω = a dx dθ, trapezoidal rule. Figure 10's total stress is the shear part and the normal part
+together, T³_i T^i_3 = T³_α T^α_3 + (T³_3)² (g_33 = 1), so each of its measures squared is
+the sum of theirs squared (`surface_parts`). The sums grow with the number of nodes; the L²
+norms are the grid-independent quantities. Converging measures beside them: the same norms
+over ω less a band of ``band_fraction`` of each side's extent along ∂ω (``*_l2_band``), the
+resultant shear force |∫_ω (T³₁ e_x + a⁻¹T³₂ e_θ) dω| (``shear_resultant``) and the normal
+resultant |∫_ω T³_3 dω| (``normal_resultant``; T³_3 < 0 at every node of ω̄ in every scene of
+Figures 8–10: the shell presses on the foundation).
 """
 
 from __future__ import annotations
@@ -58,19 +63,22 @@ def scenes(cfg: dict, figure: str) -> list[tuple[float, Scene]]:
     return [(float(v), replace(base, **{key: float(v)})) for v in cfg["foundation"][figure][key]]
 
 
+def surface_parts(sol: Solution) -> dict[str, np.ndarray]:
+    """The squared surface quantities on ω̄ (module docstring): u_i u^i, the shear part
+    T³_α T^α_3, the normal part (T³_3)² and the total T³_i T^i_3 = shear + normal."""
+    return {"displacement": sol.displacement_squared, "shear": sol.shear_squared,
+            "normal": sol.traction[2] ** 2, "stress": sol.stress_squared}  # fmt: skip
+
+
 def measures(sol: Solution) -> dict[str, float]:
     """Every number a figure table reports for one solved scene."""
+    parts = surface_parts(sol)
     return {
-        "total_displacement": sol.total(sol.displacement_squared),
-        "total_shear": sol.total(sol.shear_squared),
-        "total_stress": sol.total(sol.stress_squared),
-        "displacement_l2": sol.l2(sol.displacement_squared),
-        "shear_l2": sol.l2(sol.shear_squared),
-        "stress_l2": sol.l2(sol.stress_squared),
-        "displacement_l2_band": sol.l2(sol.displacement_squared, band=True),
-        "shear_l2_band": sol.l2(sol.shear_squared, band=True),
-        "stress_l2_band": sol.l2(sol.stress_squared, band=True),
+        **{f"total_{k}": sol.total(v) for k, v in parts.items()},
+        **{f"{k}_l2": sol.l2(v) for k, v in parts.items()},
+        **{f"{k}_l2_band": sol.l2(v, band=True) for k, v in parts.items()},
         "shear_resultant": float(np.linalg.norm(resultants(sol)["shear"])),
+        "normal_resultant": float(abs(sol.weights @ sol.traction[2])),
         "limiting_fraction": sol.limiting_fraction,
         "newton_iterations": sol.newton_iterations,
         "active_set_updates": sol.active_set_iterations,
@@ -98,14 +106,23 @@ def save_fields(sol: Solution, path: Path) -> None:
     )  # fmt: skip
 
 
+NORMAL = ["total_normal", "normal_l2", "normal_l2_band", "normal_resultant"]
+SHEAR = ["total_shear", "shear_l2", "shear_l2_band"]
+# (the scanned column, the measures); the normal part and, for Figure 10, the shear part come
+# after the diagnostics, where they were added (the earlier columns keep their places)
 COLUMNS = {
     "figure8": ("E_foundation", ["total_displacement", "total_shear", "displacement_l2",
                                  "shear_l2", "displacement_l2_band", "shear_l2_band",
-                                 "shear_resultant"]),
+                                 "shear_resultant"], NORMAL),
     "figure9": ("a0", ["total_displacement", "total_shear", "displacement_l2", "shear_l2",
-                       "displacement_l2_band", "shear_l2_band", "shear_resultant"]),
-    "figure10": ("a0", ["total_stress", "stress_l2", "stress_l2_band", "shear_resultant"]),
+                       "displacement_l2_band", "shear_l2_band", "shear_resultant"], NORMAL),
+    "figure10": ("a0", ["total_stress", "stress_l2", "stress_l2_band", "shear_resultant"],
+                 SHEAR + NORMAL),
 }  # fmt: skip
+# the measures whose change under refinement the grid study reports (the grid error)
+STUDIED = [f"{p}{k}{s}" for k in ("displacement", "shear", "normal", "stress")
+           for p, s in (("total_", ""), ("", "_l2"), ("", "_l2_band"))] + [
+           "shear_resultant", "normal_resultant"]  # fmt: skip
 DIAGNOSTICS = ["limiting_fraction", "newton_iterations", "active_set_updates", "residual",
                "cycle_nodes", "multiplier_violation", "force_imbalance", "n_x", "n_theta",
                "n_r"]  # fmt: skip
@@ -145,8 +162,9 @@ def figure_table(cfg: dict, figure: str) -> pd.DataFrame:
         scanned = f"{'E_bar' if figure == 'figure8' else 'a0'} = {v:g}"
         solved.append((v, check(solve_scene(sc, num), num, f"{figure}, {scanned}")))
         progress.done(f"{scanned}, grid {'x'.join(map(str, solved[-1][1].shape))}")
-    first, cols = COLUMNS[figure]
-    rows = [{first: v, **{k: measures(sol)[k] for k in cols + DIAGNOSTICS}} for v, sol in solved]
+    first, cols, added = COLUMNS[figure]
+    rows = [{first: v, **{k: measures(sol)[k] for k in cols + DIAGNOSTICS + added}}
+            for v, sol in solved]  # fmt: skip
     if fields_dir:  # only after every scene has converged; "{figure}" names the figure
         for v, sol in solved:
             save_fields(sol, Path(fields_dir.format(figure=figure)) / f"{figure}_{first}_{v:g}.npz")
@@ -216,8 +234,7 @@ def grid_study(cfg: dict) -> pd.DataFrame:
                              "h": h, "solve_s": seconds, "balance_resolved": resolved,
                              **measures(sol)})  # fmt: skip
     table = pd.DataFrame(rows)
-    for col in ("displacement_l2", "shear_l2", "stress_l2", "displacement_l2_band",
-                "shear_l2_band", "stress_l2_band", "shear_resultant"):  # fmt: skip
+    for col in STUDIED:
         nxt = table.groupby(["figure", "sequence"])[col].shift(-1)
         table[f"{col}_change"] = (nxt - table[col]).abs() / nxt.abs()
     return table
