@@ -123,6 +123,10 @@ forensics:
     uniform_grids: [[10, 30], [20, 60]]   # [n_x_contact, n_theta_contact] of the uniform
                           # second-order grid (theta_width null, foundation_stretch [1, 1],
                           # n_r from the x-spacing): the paper's "modestly fine grid", two sizes
+    study_a0: [0.25, 0.75]  # the ends of figure9's sweep (thickest, thinnest), solved on each
+                          # grid of foundation.grid_study for Figures 9-10: the sign of each
+                          # trend with thickness on every grid (11 grids; the whole sweep
+                          # would take 5.5 times as long)
 
 # Section 3.3: shell-membrane on the elastic foundation with static friction; Figures 8-10
 # Paper's values; model/foundation/.

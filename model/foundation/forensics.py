@@ -14,7 +14,18 @@ Readings (`READINGS`), each giving the grid sums (Σ ·)^{1/2} of the figures:
   θ-term;
 - ``limiting_printed``: the printed limiting-equilibrium rows (``limiting_variant: printed``);
 - ``uniform_<n_x>x<n_θ>``: the uniform second-order grid of ``uniform_grids`` (θ uniform with
-  finite differences, x and r uniform, N_r from the x-spacing), at each size.
+  finite differences, x and r uniform, N_r from the x-spacing), at each size;
+- ``study_<sequence>_<value>``: each grid of the grid study's sequences for Figures 9–10
+  (``foundation.grid_study``; `study_grids`) other than the figure grid, named by its sequence
+  and the value of the parameter it refines (``study_theta_120``: n_θ = 120), on the
+  scenes ``study_a0`` of the sweep (its ends: the sign of a trend, at a fraction of the cost).
+
+Is a trend with thickness a property of the model or of the grid? The grid readings (the
+figure grid ``omega``, the grid study's grids, the uniform grids) report every measure of the
+figure tables (`GRID_MEASURES`: the grid sums, the L² norms over ω and over ω less the edge
+band of the displacement, shear, normal and total stress, the shear and normal resultants).
+The sign of a trend is that of the change from the thinnest to the thickest foundation; a
+measure's trend is *robust* when it has the same sign on every grid.
 
 `foundation_table` gives the values per a₀, `foundation_summary` each reading's trend with
 thickness against the paper's ("increases").
@@ -28,18 +39,24 @@ import json
 import numpy as np
 import pandas as pd
 
+from model.core.errors import ParameterError
 from model.core.parallel import run_all
 from model.core.theta_grid import theta_grid
 from model.foundation.contact import Solution, solve_scene
 from model.foundation.contact_grid import ContactGrid
 from model.foundation.grid import numerics_shape
-from model.foundation.products import measures, numerics, scenes
+from model.foundation.products import STUDIED, measures, numerics, scenes, study_grid
 from model.foundation.reduction import load_sources
 from model.foundation.responses import mirrored, mode_responses
 from model.foundation.scene import Numerics
 
 MEASURES = ("total_displacement", "total_shear", "total_stress")
+GRID_MEASURES = tuple(STUDIED)  # every measure of the figure tables, on each grid reading
 PAPER_TREND = "increases"  # (iii), (iv), Figure 10: each grows with the thickness
+SWEEP_FIGURES = ("figure9", "figure10")  # the a₀ sweep's figures (the same scenes)
+# the numerics entry a grid study sequence refines: its grids' names (else their position)
+REFINED = {"theta": "n_theta_contact", "x": "n_x_contact", "r": "n_r",
+           "x_edge": "n_x_contact", "width": "theta_width"}  # fmt: skip
 
 
 def surface_displacement(sol: Solution, num: Numerics) -> np.ndarray:
@@ -76,7 +93,7 @@ def _figure_grid_readings(sol: Solution, num: Numerics) -> dict:
     u = surface_displacement(sol, num)
     t1, t2, t3 = sol.traction
     return {
-        "omega": {k: m[k] for k in MEASURES},
+        "omega": {k: m[k] for k in GRID_MEASURES},
         "whole_surface": {"total_displacement": _sum(u[0] ** 2 + (a * u[1]) ** 2 + u[2] ** 2)},
         "covariant_squares": {"total_shear": _sum(t1**2 + t2**2),
                               "total_stress": _sum(t1**2 + t2**2 + t3**2)},  # fmt: skip
@@ -91,10 +108,41 @@ def _rows(reading: str, a0: float, values: dict, sol: Solution) -> list[dict]:
             for k, v in values.items()]  # fmt: skip
 
 
+def study_grids(cfg: dict) -> dict[str, dict]:
+    """{reading: numerics overrides} of the grid study's grids for Figures 9–10 other than the
+    figure grid, each once (module docstring: ``study_<sequence>_<value>``)."""
+    figure_grid, seen, grids = numerics(cfg, "figure9"), set(), {}
+    for figure in SWEEP_FIGURES:
+        for sequence, entries in cfg["foundation"]["grid_study"].get(figure, {}).items():
+            for entry in entries:
+                over = study_grid(entry)
+                num = numerics(cfg, "figure9", **over)
+                if num == figure_grid or num in seen:
+                    continue
+                seen.add(num)
+                refined = REFINED.get(sequence)
+                value = over[refined] if refined in over else entries.index(entry)
+                grids[f"study_{sequence}_{value:g}"] = over
+    return grids
+
+
+def study_scenes(cfg: dict) -> list:
+    """The scenes of Figure 9's sweep solved on the grid study's grids
+    (``forensics.foundation.study_a0``; ParameterError for an a₀ not in the sweep)."""
+    sweep = dict(scenes(cfg, "figure9"))
+    chosen = [float(a0) for a0 in cfg["forensics"]["foundation"]["study_a0"]]
+    missing = [a0 for a0 in chosen if a0 not in sweep]
+    if missing:
+        raise ParameterError(f"forensics.foundation.study_a0: {missing[0]:g} is not an a0 of "
+                             "foundation.figure9")  # fmt: skip
+    return [(a0, sweep[a0]) for a0 in chosen]
+
+
 def _task(cfg_json: str, family: str) -> list[dict]:
     """Rows (reading, a0, measure, value, diagnostics) of one family of readings: ``figure``
     (omega, whole_surface, covariant_squares and limiting_printed: the figure grid, whose
-    foundation responses the printed rows share) or a uniform grid."""
+    foundation responses the printed rows share), a uniform grid or a grid of the grid
+    study."""
     cfg = json.loads(cfg_json)
     rows = []
     if family == "figure":
@@ -107,27 +155,53 @@ def _task(cfg_json: str, family: str) -> list[dict]:
             sol = solve_scene(scene, printed)
             rows += _rows("limiting_printed", a0, {k: measures(sol)[k] for k in MEASURES}, sol)
         return rows
-    n_x, n_theta = (int(v) for v in family.removeprefix("uniform_").split("x"))
-    num = numerics(cfg, "figure9", n_x_contact=n_x, n_theta_contact=n_theta, n_r=None,
-                   theta_width=None, foundation_stretch=(1.0, 1.0))  # fmt: skip
-    for a0, scene in scenes(cfg, "figure9"):
+    sweep = scenes(cfg, "figure9")
+    if family.startswith("study_"):
+        num = numerics(cfg, "figure9", **study_grids(cfg)[family])
+        sweep = study_scenes(cfg)
+    else:
+        n_x, n_theta = (int(v) for v in family.removeprefix("uniform_").split("x"))
+        num = numerics(cfg, "figure9", n_x_contact=n_x, n_theta_contact=n_theta, n_r=None,
+                       theta_width=None, foundation_stretch=(1.0, 1.0))  # fmt: skip
+    for a0, scene in sweep:
         sol = solve_scene(scene, num)
-        rows += _rows(family, a0, {k: measures(sol)[k] for k in MEASURES}, sol)
+        rows += _rows(family, a0, {k: measures(sol)[k] for k in GRID_MEASURES}, sol)
     return rows
 
 
 def families(cfg: dict) -> list[str]:
-    """The task families, the costliest first: the figure grid's readings, each uniform grid
-    (finest first)."""
+    """The task families, the costliest first: the figure grid's readings, the grid study's
+    grids (by their node count, most first), each uniform grid (finest first)."""
     grids = sorted(cfg["forensics"]["foundation"]["uniform_grids"], key=lambda g: -g[0] * g[1])
-    return ["figure"] + [f"uniform_{n_x}x{n_t}" for n_x, n_t in grids]
+    study = sorted(study_grids(cfg).items(), key=lambda item: -nodes(cfg, item[1]))
+    return (["figure"] + [name for name, _ in study]
+            + [f"uniform_{n_x}x{n_t}" for n_x, n_t in grids])  # fmt: skip
+
+
+def nodes(cfg: dict, overrides: dict) -> int:
+    """The node count of the a₀ sweep's first scene on the figure numerics with ``overrides``."""
+    num = numerics(cfg, "figure9", **overrides)
+    return int(np.prod(numerics_shape(scenes(cfg, "figure9")[0][1], num)))
+
+
+def grid_kind(reading: str) -> str:
+    """What a reading varies: ``figure grid`` (omega), ``grid study``, ``uniform grid``, or
+    ``reading`` (of the measures or the equations, on the figure grid)."""
+    if reading == "omega":
+        return "figure grid"
+    if reading.startswith("study_"):
+        return "grid study"
+    return "uniform grid" if reading.startswith("uniform_") else "reading"
 
 
 @functools.lru_cache(maxsize=4)
 def _study(cfg_json: str) -> pd.DataFrame:
+    """Every row, the costliest tasks run first, the rows in the order of the configuration."""
     cfg = json.loads(cfg_json)
-    results = run_all(_task, [(cfg_json, f) for f in families(cfg)])
-    return pd.DataFrame([row for rows in results for row in rows])
+    todo = families(cfg)
+    results = dict(zip(todo, run_all(_task, [(cfg_json, f) for f in todo]), strict=True))
+    shown = ["figure", *study_grids(cfg), *(f for f in todo if f.startswith("uniform_"))]
+    return pd.DataFrame([row for family in shown for row in results[family]])
 
 
 def _config_json(cfg: dict) -> str:
@@ -155,7 +229,11 @@ def trend_with_thickness(a0, values) -> str:
 def foundation_summary(cfg: dict) -> pd.DataFrame:
     """results/forensics/foundation_summary.csv: per reading and measure the values at the
     thickest and thinnest foundation, the relative change, the trend with thickness, whether
-    it is the paper's, and the largest relative difference from the ``omega`` reading."""
+    it is the paper's, and the largest relative difference from the ``omega`` reading; then
+    what the reading varies (`grid_kind`), the sign of the change from the thinnest to the
+    thickest foundation (``sign``: +1 rises with thickness, −1 falls) and, for the grid
+    readings, whether the measure's sign is the same nonzero one on every grid (``robust``;
+    False for the other readings)."""
     table = _study(_config_json(cfg))
     omega = table[table["reading"] == "omega"].set_index(["a0", "measure"])["value"]
     rows = []
@@ -171,5 +249,11 @@ def foundation_summary(cfg: dict) -> pd.DataFrame:
                      "change": thick["value"] / thin["value"] - 1, "trend": trend,
                      "paper_trend": PAPER_TREND, "agrees": trend == PAPER_TREND,
                      "max_difference_from_omega": difference,
-                     "max_multiplier_violation": float(part["multiplier_violation"].max())})
-    return pd.DataFrame(rows)
+                     "max_multiplier_violation": float(part["multiplier_violation"].max()),
+                     "grid_kind": grid_kind(reading),
+                     "sign": int(np.sign(thick["value"] - thin["value"]))})  # fmt: skip
+    summary = pd.DataFrame(rows)
+    on_grids = summary[summary["grid_kind"] != "reading"]
+    robust = on_grids.groupby("measure")["sign"].agg(lambda v: v.nunique() == 1 and v.iloc[0] != 0)
+    summary["robust"] = (summary["grid_kind"] != "reading") & summary["measure"].map(robust)
+    return summary
