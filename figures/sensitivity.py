@@ -8,6 +8,7 @@ modulus E or the speed V varied one at a time, from results/sensitivity.csv.
 import sys
 
 import pandas as pd
+from matplotlib.ticker import NullFormatter
 
 from figures.common import method, parameters, plt, run
 
@@ -21,8 +22,10 @@ def draw(data: pd.DataFrame, scene: dict):
         ax.errorbar(part["value"], part["nu_F"], yerr=part["nu_F_error"], fmt="o-", ms=4,
                     capsize=2, label=r"$\nu_F$ (bar: Richardson error)")
         ax.set_xlabel(label)
-        if name == "E":
+        if name == "E":  # log axis labelled at the scanned values only (no minor labels)
             ax.set_xscale("log")
+            ax.set_xticks(part["value"], [f"{v:g}" for v in part["value"]])
+            ax.xaxis.set_minor_formatter(NullFormatter())
         ax.legend(loc="best")
     axes[0].set_ylabel(r"coefficient of friction $\nu_F$")
     fig.suptitle(f"Sensitivity at the baseline ({parameters(scene, 'tau_max', 'c', 'rho')}): "

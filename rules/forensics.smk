@@ -13,7 +13,10 @@ FORENSICS = {"membrane": ["forensics/membrane", "forensics/membrane_summary"],
              "foundation": ["forensics/foundation", "forensics/foundation_summary"]}  # fmt: skip
 for _section, _products in FORENSICS.items():
     product_job(f"forensics/{_section}", _products)
-FIGURE_JOBS["forensics/membrane"] = Drawing("forensics_membrane", SECTION_FORENSICS, None)
+FIGURE_JOBS["forensics/membrane"] = Drawing(  # the readings that reproduce, the paper's criteria
+    "forensics_membrane", SECTION_FORENSICS, None,
+    (("summary", "results/forensics/membrane_summary.csv"),
+     ("job", "results/config/forensics/membrane.json")))  # fmt: skip
 
 
 rule forensics_data:
@@ -24,10 +27,12 @@ rule forensics_data:
         products=lambda w: " ".join(FORENSICS[w.section]),
     output:
         table=report("results/forensics/{section}.csv", caption="report/forensics.rst",
-                     category=SECTION_FORENSICS, subcategory="data"),
+                     category=SECTION_FORENSICS, subcategory="data",
+                     labels=report_labels("forensics/{section}")),
         summary=report("results/forensics/{section}_summary.csv",
                        caption="report/forensics.rst", category=SECTION_FORENSICS,
-                       subcategory="summaries"),
+                       subcategory="summaries",
+                       labels=report_labels("forensics/{section}_summary")),
     wildcard_constraints:
         section="|".join(FORENSICS),
     log:
