@@ -93,13 +93,16 @@ rule figure:
         data="results/{job}.csv",
         code=lambda w: figure_code(FIGURE_JOBS[w.job].script),
         cfg=lambda w: [drawing_config(FIGURE_JOBS[w.job])] if FIGURE_JOBS[w.job].config else [],
+        tables=lambda w: [path for _, path in FIGURE_JOBS[w.job].tables],
     params:
         script=lambda w: FIGURE_JOBS[w.job].script,
         config=lambda w: shlex.join(["--config", drawing_config(FIGURE_JOBS[w.job])])
         if FIGURE_JOBS[w.job].config else "",
+        tables=lambda w: shlex.join(f"--table={k}={p}" for k, p in FIGURE_JOBS[w.job].tables),
     output:
         png=report("results/{job}.png", caption="rules/report/figure.rst",
-                   category=lambda w: FIGURE_JOBS[w.job].section, subcategory="figures"),
+                   category=lambda w: FIGURE_JOBS[w.job].section, subcategory="figures",
+                   labels=report_labels("{job}", "figure")),
         pdf="results/{job}.pdf",
     wildcard_constraints:
         job="|".join(sorted(FIGURE_JOBS)),
@@ -114,4 +117,4 @@ rule figure:
         mem_mb=1000,
     shell:
         "python -m figures.{params.script} {input.data:q} {output.png:q} {output.pdf:q} "
-        "{params.config} 2> {log:q}"
+        "{params.config} {params.tables} 2> {log:q}"

@@ -11,6 +11,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.backend_bases import FigureCanvasBase  # noqa: E402
 
@@ -18,6 +19,7 @@ from model.core import config as configuration  # noqa: E402
 from model.core.command_line import Parser  # noqa: E402
 from model.core.errors import ParameterError  # noqa: E402
 from model.core.files import read_json_object, read_table, writable  # noqa: E402
+from model.core.grid_error import grid_errors  # noqa: E402
 
 plt.rcParams.update(
     {
@@ -47,16 +49,19 @@ def save(fig, *paths: str | Path) -> None:
 
 
 def run(draw, argv: list[str] | None = None, section: str | None = None) -> int:
-    """Command line of a figure module: draw the CSV into every output path; a ``draw`` of two
-    arguments is given the scene of a configuration (``--config``: the data job's,
+    """Command line of a figure module: draw the CSV into every output path; a ``draw`` with a
+    ``scene`` parameter is given the scene of a configuration (``--config``: the data job's,
     results/config/<job>.json, or a whole one such as config/config.yaml, whose ``section``
-    holds the scene) too. Bad input: exit 2, one line naming it."""
+    holds the scene) too, and one with further keyword parameters the tables given as
+    ``--table NAME=CSV`` (a .json file: its object). Bad input: exit 2, one line naming it."""
     parser = Parser(usage="python -m figures.NAME DATA.csv OUT.png [OUT.pdf ...]"
-                                     " [--config JOB.json | config/config.yaml]")  # fmt: skip
+                          " [--config JOB.json | config/config.yaml] [--table NAME=CSV ...]")
     parser.set_defaults(section=section)
     parser.add_argument("source")
     parser.add_argument("targets", nargs="+")
     parser.add_argument("--config", help="the data job's configuration (its scene: the title)")
+    parser.add_argument("--table", action="append", default=[], metavar="NAME=CSV",
+                        help="a further table the figure reads (the draw's keyword NAME)")
     args = parser.parse_args(argv)
     return parser.checked(draw_and_save, draw, args)
 
@@ -64,16 +69,23 @@ def run(draw, argv: list[str] | None = None, section: str | None = None) -> int:
 def draw_and_save(draw, args) -> int:
     check_targets(args.targets)
     data = read_table(args.source, "DATA.csv")
-    needs_scene = len(inspect.signature(draw).parameters) > 1
-    if not needs_scene:
+    parameters = inspect.signature(draw).parameters
+    tables = {}
+    for entry in args.table:
+        name, _, path = entry.partition("=")
+        if name not in parameters or name in ("data", "scene") or not path:
+            raise ParameterError(f"--table = {entry!r}: this figure reads no table {name!r}")
+        read = read_json_object if path.endswith(".json") else read_table
+        tables[name] = read(path, f"--table {name}")
+    if "scene" not in parameters:
         if args.config:
             raise ParameterError(f"--config = {args.config!r}: this figure takes no scene")
-        fig = drawn(draw, data)
+        fig = drawn(draw, data, **tables)
     else:
         if not args.config:
             raise ParameterError("--config: this figure's title needs the data job's "
                                  "configuration (results/config/<job>.json)")  # fmt: skip
-        fig = drawn(draw, data, read_scene(args.config, args.section))
+        fig = drawn(draw, data, read_scene(args.config, args.section), **tables)
     save(fig, *args.targets)
     return 0
 
@@ -103,10 +115,11 @@ def read_scene(path: str, section: str | None = None) -> dict:
     return scenes[0]
 
 
-def drawn(draw, data: pd.DataFrame, *scene: dict):
-    """``draw(data, *scene)``; a column or scene parameter it lacks is refused by name."""
+def drawn(draw, data: pd.DataFrame, *scene: dict, **tables: pd.DataFrame):
+    """``draw(data, *scene, **tables)``; a column or scene parameter it lacks is refused by
+    name."""
     try:
-        return draw(data, *scene)
+        return draw(data, *scene, **tables)
     except KeyError as err:
         raise ParameterError(f"no column or scene parameter {err}: the input is not this "
                        "figure's") from None
@@ -149,32 +162,33 @@ def draw_by_tau(data: pd.DataFrame, x: str, xlabel: str, title: str, belt: bool 
     ax.set_xlabel(xlabel)
     ax.set_ylabel(r"coefficient of friction $\nu_F$")
     ax.set_title(f"{title}\n{method(data)}", fontsize="medium")
-    ax.legend(loc="best", ncol=2 if belt else 1)
+    n = data["tau_max"].nunique()
+    fig.legend(loc="outside lower center", ncol=n)  # below the axes: it covers no curve
     return fig
 
 
-QUANTITIES = {
-    "displacement": (r"$|\mathbf{u}|_{r=a}$", "displacement"),
-    "shear": (r"$|\sum T^3_\alpha T^\alpha_3|^{1/2}_{r=a}$", "shear"),
-    "stress": (r"$|\sum T^3_i T^i_3|^{1/2}_{r=a}$", "stress"),
+QUANTITIES = {  # the symbol of a quantity on r = a, and its name in a column's title
+    "displacement": (r"$(u_iu^i)^{1/2}$", "displacement"),
+    "shear": (r"$(T^3_\alpha T^\alpha_3)^{1/2}$", "shear part"),
+    "normal": (r"$|T^3_3|$", "normal part"),
+    "stress": (r"$(T^3_iT^i_3)^{1/2}$", "total stress (shear and normal)"),
 }
-# the measures of a quantity, one panel each: column suffix or prefix, label, marker
+# the measures of a quantity, one panel each: column pattern, the panel's title, marker, colour
 MEASURES = [
-    ("total_{}", "grid sum {symbol} (the paper's)", "o-", "C0"),
-    ("{}_l2", r"$L^2(\omega)$ norm", "s--", "C3"),
-    ("{}_l2_band", r"$L^2$ norm over $\omega$ less the edge band", "^:", "C2"),
-    ("shear_resultant", "resultant shear force", "d-.", "C4"),
+    ("total_{}", r"grid sum $|\sum\,\cdot\,|^{1/2}$ (the paper's)", "o-", "C0"),
+    ("{}_l2", r"$L^2$ norm over $\omega$", "s--", "C3"),
+    ("{}_l2_band", r"banded $L^2$ norm ($\omega$ less the edge band)", "^:", "C2"),
+    ("{}_resultant", "resultant force", "d-.", "C4"),
 ]
 
 
 def measures(data: pd.DataFrame, quantity: str) -> list[tuple[str, str, str, str]]:
-    """(column, label, style, colour) of every measure of ``quantity`` present in ``data``."""
-    symbol = QUANTITIES[quantity][0]
+    """(column, title, style, colour) of every measure of ``quantity`` present in ``data``."""
     found = []
-    for pattern, label, style, colour in MEASURES:
+    for pattern, title, style, colour in MEASURES:
         column = pattern.format(quantity)
-        if column in data.columns and (pattern != "shear_resultant" or quantity == "shear"):
-            found.append((column, label.format(symbol=symbol), style, colour))
+        if column in data.columns:
+            found.append((column, title, style, colour))
     return found
 
 
@@ -183,26 +197,54 @@ def grid_text(data: pd.DataFrame) -> str:
     return f"grid {int(n_x)}×{int(n_theta)}×{int(n_r)}"
 
 
-def draw_measures(data: pd.DataFrame, x, xlabel: str, quantities: list[str], title: str):
+def error_text(error: float | None) -> str:
+    """A panel's grid error (relative), as the panel states it."""
+    return "grid error not measured" if error is None else f"grid error ±{100 * error:.2g} %"
+
+
+def draw_measures(data: pd.DataFrame, x, xlabel: str, quantities: list[str], title: str,
+                  errors: dict[str, float] | None = None, errors_from: str = ""):
     """One column of panels per quantity, one panel (its own axis) per measure, against ``x``
-    (a column name or the values themselves)."""
-    x = data[x] if isinstance(x, str) else x
+    (a column name or the values themselves); no empty panels (a column has as many as its
+    quantity has measures). ``errors``: each measure's relative grid error
+    (`model.core.grid_error`), drawn as error bars and stated in the panel;
+    ``errors_from`` says where it was measured."""
+    x = np.asarray(data[x] if isinstance(x, str) else x, float)
+    errors = errors or {}
     columns = [measures(data, q) for q in quantities]
+    for quantity, found in zip(quantities, columns, strict=True):
+        if not found:  # refused by name (`drawn`)
+            raise KeyError(MEASURES[0][0].format(quantity))
     rows = max(len(c) for c in columns)
-    fig, axes = plt.subplots(rows, len(quantities), figsize=(5.2 * len(quantities), 2.1 * rows),
-                             layout="constrained", sharex=True, squeeze=False)  # fmt: skip
-    for j, (quantity, found) in enumerate(zip(quantities, columns, strict=True)):
-        axes[0, j].set_title(f"surface {QUANTITIES[quantity][1]} on $r = a$")
-        for i in range(rows):
-            ax = axes[i, j]
-            if i >= len(found):
-                ax.set_visible(False)
-                continue
-            column, label, style, colour = found[i]
-            ax.plot(x, data[column], style, color=colour, ms=4)
-            ax.set_ylabel(label, fontsize=8)
-            ax.ticklabel_format(axis="y", style="sci", scilimits=(-2, 3))
-        axes[len(found) - 1, j].set_xlabel(xlabel)
-        axes[len(found) - 1, j].xaxis.set_tick_params(labelbottom=True)
-    fig.suptitle(f"{title}\n{grid_text(data)}", fontsize="medium")
+    fig = plt.figure(figsize=(4.6 * len(quantities), 2.3 * rows + 1.2), layout="constrained")
+    for subfig, quantity, found in zip(np.atleast_1d(fig.subfigures(1, len(quantities))),
+                                       quantities, columns, strict=True):  # fmt: skip
+        symbol, name = QUANTITIES[quantity]
+        subfig.suptitle(f"{name} {symbol} on $r = a$", fontsize="large")
+        axes = np.atleast_1d(subfig.subplots(len(found), 1, sharex=True))
+        for ax, (column, panel, style, colour) in zip(axes, found, strict=True):
+            error = errors.get(column)
+            values = data[column].to_numpy(float)
+            k = int(np.floor(np.log10(np.abs(values).max())))
+            k = 0 if -2 <= k <= 2 else k  # the power of ten in the y-label, not above the axis
+            bar = None if error is None else error * np.abs(values) / 10.0**k
+            ax.errorbar(x, values / 10.0**k, yerr=bar, fmt=style, color=colour, ms=4,
+                        capsize=2)  # fmt: skip
+            ax.set_title(f"{panel}\n{error_text(error)}", fontsize="medium", loc="left")
+            ax.set_ylabel(rf"$\times 10^{{{k}}}$" if k else "")
+        axes[-1].set_xlabel(xlabel)
+    note = f"; error bars: the grid error {errors_from}" if errors else ""
+    fig.suptitle(f"{title}\n{grid_text(data)}{note}", fontsize="medium")
     return fig
+
+
+def figure_errors(grid_study: pd.DataFrame | None, figure: str) -> tuple[dict, str]:
+    """({measure: relative grid error}, where it was measured) of ``figure`` from the grid
+    study's table (`model.core.grid_error`), or ({}, "") without one."""
+    if grid_study is None or figure not in set(grid_study["figure"]):
+        return {}, ""
+    table = grid_errors(grid_study)
+    value = grid_study.loc[grid_study["figure"] == figure, "value"].iloc[0]
+    scan = r"$\bar E$" if figure == "figure8" else "$a_0$"
+    return (table.loc[figure].dropna().to_dict(),
+            f"(grid study, one scene: {scan} = {value:g})")

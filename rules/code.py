@@ -52,16 +52,25 @@ INPUT_CHECKS = ["model/__init__.py", "model/core/__init__.py", "model/core/comma
                 "model/core/errors.py", "model/core/files.py"]  # fmt: skip
 
 
+# what a figure script imports besides the shared drawing module and the input checks
+FIGURE_IMPORTS = {"figure10": ["figures/figure9.py"],
+                  "forensics_membrane": ["figures/reading_names.py"]}  # fmt: skip
+
+
 def figure_code(name: str) -> list[str]:
-    """A figure script, the shared drawing module and the input checks."""
-    return [f"figures/{name}.py", "figures/common.py", *INPUT_CHECKS]
+    """A figure script, the shared drawing module (with the grid errors it draws), the input
+    checks and the script's own further imports."""
+    return [f"figures/{name}.py", "figures/common.py", "model/core/grid_error.py",
+            *INPUT_CHECKS, *FIGURE_IMPORTS.get(name, [])]  # fmt: skip
 
 
 class Drawing(NamedTuple):
     """How rule figure draws results/<job>.csv: the script figures/<script>.py, the report's
-    section, and the data job whose configuration (results/config/<config>.json) holds the
-    scene the title states (None: a figure without a scene)."""
+    section, the data job whose configuration (results/config/<config>.json) holds the
+    scene the title states (None: a figure without a scene), and further tables the script
+    reads ((keyword, path) pairs, given as ``--table keyword=path``)."""
 
     script: str
     section: str
     config: str | None
+    tables: tuple[tuple[str, str], ...] = ()

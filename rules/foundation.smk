@@ -14,7 +14,9 @@ product_job("figure8", ["figure8"], FOUNDATION_VALUES)
 product_job("figure9_figure10", ["figure9", "figure10"], FOUNDATION_VALUES)
 JOB_CONFIGS["foundation_grid_study"] = {"foundation": config["foundation"]}
 FIGURE_JOBS.update({name: Drawing(name, SECTION_3_3, "figure8" if name == "figure8"
-                                   else "figure9_figure10") for name in FOUNDATION_FIGURES})
+                                   else "figure9_figure10",
+                                   (("grid_study", "results/foundation_grid_study.csv"),))
+                    for name in FOUNDATION_FIGURES})  # the grid errors they draw
 
 
 rule foundation_data:
@@ -24,7 +26,7 @@ rule foundation_data:
         cfg="results/config/figure8.json",
     output:
         csv=report("results/figure8.csv", caption="report/foundation.rst", category=SECTION_3_3,
-                   subcategory="data"),
+                   subcategory="data", labels=report_labels("figure8")),
         fields=directory("results/fields/figure8"),
     log:
         "logs/figure8.log",
@@ -48,9 +50,9 @@ rule foundation_data_a0:
         cfg="results/config/figure9_figure10.json",
     output:
         csv9=report("results/figure9.csv", caption="report/foundation.rst",
-                    category=SECTION_3_3, subcategory="data"),
+                    category=SECTION_3_3, subcategory="data", labels=report_labels("figure9")),
         csv10=report("results/figure10.csv", caption="report/foundation.rst",
-                     category=SECTION_3_3, subcategory="data"),
+                     category=SECTION_3_3, subcategory="data", labels=report_labels("figure10")),
         fields9=directory("results/fields/figure9"),
         fields10=directory("results/fields/figure10"),
     log:
@@ -73,7 +75,8 @@ rule foundation_grid_study:
         cfg="results/config/foundation_grid_study.json",
     output:
         report("results/foundation_grid_study.csv", caption="report/grid_study.rst",
-               category=SECTION_3_3, subcategory="grid study"),
+               category=SECTION_3_3, subcategory="grid study",
+               labels=report_labels("foundation_grid_study")),
     log:
         "logs/foundation_grid_study.log",
     benchmark:

@@ -68,13 +68,48 @@ def test_title_comes_from_the_scene(name, key, value):
     assert any(f"{value:g}" in t for t in titles), titles
 
 
-@pytest.mark.parametrize(("name", "panels"), [("figure8", 7), ("figure9", 7), ("figure10", 3)])
+@pytest.mark.parametrize(("name", "panels"), [("figure8", 7), ("figure9", 7), ("figure10", 11)])
 def test_each_measure_has_its_own_panel(name, panels):
-    """One line per visible axis (no twin axes sharing a panel), one axis per measure."""
+    """One line per axis (no twin axes sharing a panel), one axis per measure, and no empty
+    panel: every axis drawn is visible and holds its measure."""
     fig = draw(name)
-    visible = [ax for ax in fig.axes if ax.get_visible()]
-    assert len(visible) == panels
-    assert all(len(ax.get_lines()) == 1 for ax in visible)
+    assert all(ax.get_visible() for ax in fig.axes)
+    assert len(fig.axes) == panels
+    assert all(len(ax.get_lines()) == 1 for ax in fig.axes)
+
+
+def test_figure10_draws_the_total_beside_its_shear_and_normal_parts():
+    fig = draw("figure10")
+    titles = [sub.get_suptitle() for sub in fig.subfigs]
+    assert [t.split(" ")[0] for t in titles] == ["total", "shear", "normal"], titles
+
+
+GRID_STUDY = pd.DataFrame([  # the grid study's columns: two sequences through the figure grid
+    {"figure": f, "value": 0.5, "sequence": seq, "n_x_contact": 16, "n_theta_contact": n,
+     "theta_width": 1e-5, "n_r": n_r, "stretch_x": 256.0, "shear_l2_band_change": change}
+    for f in ("figure8", "figure9", "figure10")
+    for seq, n, n_r, change in (("theta", 60, 61, 0.02), ("theta", 120, 61, None),
+                                ("r", 60, 61, 0.01), ("r", 60, 81, None))
+])  # fmt: skip
+
+
+@pytest.mark.parametrize("name", ["figure8", "figure9", "figure10"])
+def test_grid_error_is_drawn_and_stated(name):
+    """With the grid study, a measure's panel has error bars of its grid error (the largest
+    change at the figure grid, 2 % here) and says so; without it, the panel says it is not
+    measured."""
+    module = importlib.import_module(f"figures.{name}")
+    data = pd.read_csv(REFERENCE / f"{name}.csv")
+    fig = module.draw(data, scene(FIGURES[name]), grid_study=GRID_STUDY)
+    (shear,) = [sub for sub in fig.subfigs if sub.get_suptitle().startswith("shear")]
+    band = [ax for ax in shear.axes if ax.get_title(loc="left").startswith("banded")]
+    assert band and all("grid error ±2 %" in ax.get_title(loc="left") for ax in band)
+    (bars,) = band[0].containers[0].lines[2]  # the error bars' segments
+    y = band[0].get_lines()[0].get_ydata()
+    heights = np.array([seg[1, 1] - seg[0, 1] for seg in bars.get_segments()])
+    np.testing.assert_allclose(heights, 2 * 0.02 * np.abs(y), rtol=1e-12)
+    others = [ax for ax in fig.axes if ax not in band]
+    assert all("grid error not measured" in ax.get_title(loc="left") for ax in others)
 
 
 @pytest.mark.parametrize("name", ["figure9", "figure10"])
