@@ -51,7 +51,8 @@ rule chart_merge:
         chunks=expand("results/chart/chunks/arc{{deg}}_{i}.csv", i=range(CHART_CHUNKS)),
     output:
         report("results/chart/arc{deg}.csv", caption="report/chart.rst",
-               category=SECTION_CHART, subcategory="data"),
+               category=SECTION_CHART, subcategory="data",
+               labels=report_labels("chart/arc{deg}")),
     wildcard_constraints:
         deg=CHART_DEG,
     log:
@@ -76,7 +77,8 @@ rule chart_error:
         charts=CHART_TABLES,
     output:
         report("results/chart/interpolation_error.csv", caption="report/chart.rst",
-               category=SECTION_CHART, subcategory="data"),
+               category=SECTION_CHART, subcategory="data",
+               labels=report_labels("chart/interpolation_error")),
     log:
         "logs/chart/interpolation_error.log",
     benchmark:
@@ -99,7 +101,8 @@ rule chart_figure:
         code=[*figure_code("chart"), *CHART_CODE],
     output:
         png=report("results/chart/chart.png", caption="report/chart.rst",
-                   category=SECTION_CHART, subcategory="figures"),
+                   category=SECTION_CHART, subcategory="figures",
+                   labels=report_labels("chart/chart", "figure")),
         pdf="results/chart/chart.pdf",
     log:
         "logs/chart/chart_figure.log",

@@ -31,3 +31,22 @@ def end_jobs_on_interrupt(signum, frame):
 def drawing_config(drawing):
     """The configuration file of the data job whose scene a drawing's title states."""
     return f"results/config/{drawing.config}.json"
+
+
+def report_labels(name, kind="table"):
+    """report(labels=...) of a results/ entry: its name in words and its kind, so that the
+    Snakemake report lists entries by what they are, not by path. ``name``: the path under
+    results/ without suffix, with the rule's wildcards in braces."""
+    import re
+
+    def labels(wildcards):
+        *where, last = name.format(**dict(wildcards.items())).split("/")
+        words = re.sub(r"^(figure|table|arc)(\d[\d.]*)", lambda m: f"{m[1].title()} {m[2]}",
+                       last).replace("_", " ")  # fmt: skip
+        if where[:1] == ["variants"]:
+            words += f" (variant {where[1]})"
+        elif where:
+            words = f"{where[0].replace('_', ' ')}: {words}"
+        return {"result": words, "kind": kind}
+
+    return labels

@@ -17,7 +17,7 @@ rule experiment_data:
         cfg="results/config/{name}.json",
     output:
         report("results/{name}.csv", caption="report/experiment.rst", category=SECTION_2_1,
-               subcategory="data"),
+               subcategory="data", labels=report_labels("{name}")),
     wildcard_constraints:
         name="|".join(EXPERIMENT_PRODUCTS),
     log:

@@ -38,7 +38,8 @@ rule membrane_data:
         product=lambda w: MEMBRANE_JOBS[w.job],
     output:
         report("results/{job}.csv", caption="report/membrane.rst", category=SECTION_2_3,
-               subcategory=lambda w: "data" if w.job in MEMBRANE_PRODUCTS else "variants"),
+               subcategory=lambda w: "data" if w.job in MEMBRANE_PRODUCTS else "variants",
+               labels=report_labels("{job}")),
     wildcard_constraints:
         job="|".join(sorted(j for j, n in MEMBRANE_JOBS.items() if n not in CURVATURE)),
     log:
@@ -66,9 +67,11 @@ for _prefix, _rule in CURVATURE_JOBS.items():
             cfg=f"results/config/{_prefix}figure6_figure7.json",
         output:
             fig7=report(f"results/{_prefix}figure7.csv", caption="report/membrane_curvature.rst",
-                        category=SECTION_2_3, subcategory="variants" if _prefix else "data"),
+                        category=SECTION_2_3, subcategory="variants" if _prefix else "data",
+                        labels=report_labels(f"{_prefix}figure7")),
             fig6=report(f"results/{_prefix}figure6.csv", caption="report/membrane_curvature.rst",
-                        category=SECTION_2_3, subcategory="variants" if _prefix else "data"),
+                        category=SECTION_2_3, subcategory="variants" if _prefix else "data",
+                        labels=report_labels(f"{_prefix}figure6")),
         log:
             f"logs/{_prefix}figure6_figure7.log",
         benchmark:

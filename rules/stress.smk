@@ -14,7 +14,8 @@ rule stress_data:
         cfg="results/config/stress/{section}.json",
     output:
         report("results/stress/{section}.csv", caption="report/stress.rst",
-               category="Stability stress suite", subcategory="data"),
+               category="Stability stress suite", subcategory="data",
+               labels=report_labels("stress/{section}")),
     wildcard_constraints:
         section="|".join(STRESS_SECTIONS),
     log:

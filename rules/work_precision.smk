@@ -19,7 +19,8 @@ rule work_precision_data:
         cfg="results/config/work_precision/{section}.json",
     output:
         report("results/work_precision/{section}.csv", caption="report/work_precision.rst",
-               category="Work against precision", subcategory="data"),
+               category="Work against precision", subcategory="data",
+               labels=report_labels("work_precision/{section}")),
     wildcard_constraints:
         section="|".join(WORK_PRECISION),
     log:
