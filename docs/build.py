@@ -17,7 +17,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from docs.front_page import claims_table
+from docs.front_page import claims_table, tally_html
 from docs.values import Results
 from model.core.command_line import Parser
 from model.core.errors import ParameterError
@@ -26,6 +26,7 @@ from model.core.files import read_json_object, writable
 ROOT = Path(__file__).resolve().parents[1]
 PAGES = ROOT / "docs" / "pages"
 CLAIMS_MARKER = "<!-- claims table -->"
+TALLY_MARKER = "<!-- claims tally -->"
 
 
 def stage(src: Path, args) -> None:
@@ -35,6 +36,8 @@ def stage(src: Path, args) -> None:
         text = page.read_text()
         if CLAIMS_MARKER in text:
             text = text.replace(CLAIMS_MARKER, claims_table(results))
+        if TALLY_MARKER in text:
+            text = text.replace(TALLY_MARKER, tally_html(results))
         (src / page.name).write_text(text)
     shutil.copy(ROOT / "paper" / "errata.md", src / "errata.md")
     for notebook in sorted(Path(args.notebooks).glob("*.ipynb")):
@@ -44,6 +47,11 @@ def stage(src: Path, args) -> None:
     shutil.copy(args.rulegraph, src / "rulegraph.svg")
     for figure in sorted(Path(args.results).glob("*.png")):
         shutil.copy(figure, extra / "figures" / figure.name)
+    forensic = sorted((Path(args.results) / "forensics").glob("*.png"))
+    if forensic:  # the forensic figures the claims link to
+        (extra / "figures" / "forensics").mkdir()
+    for figure in forensic:
+        shutil.copy(figure, extra / "figures" / "forensics" / figure.name)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -5,7 +5,13 @@ A ``Claim`` quotes the paper briefly and links the figure, the notebook section 
 entry; its ``assess`` reads ``Results`` and returns an ``Outcome``: the reproduced value with
 its error estimate and the verdict, one of "reproduced", "not reproduced", "reproduced only by
 variant X" (or "not assessed" where the workflow computes nothing to hold the claim against).
-Every verdict is computed when the site is built, so it changes when the results do.
+A claim judged on several measures (Section 3.3) gets a verdict per measure: "reproduced by A
+and B; not by C, whose grid error exceeds its change over the scan" (`per_measure`), a single
+word only where every measure agrees. A claim of Figures 6–7 that neither the default nor a
+variant reproduces reads "reproduced only by reading …" where a reading of the forensic study
+reproduces the paper (`by_reading`). A printed number that the paper's own data contradict is
+a "misprint in the paper". Every verdict is computed when the site is built, so it changes
+when the results do.
 """
 
 import math
@@ -16,8 +22,11 @@ import numpy as np
 import pandas as pd
 
 from docs.values import Results, number, parameter, span, with_error
+from figures.reading_names import closure_name, reading_phrase
+from model.core.grid_error import at_figure_grid, grid_error
 
 REPRODUCED, NOT_REPRODUCED, NOT_ASSESSED = "reproduced", "not reproduced", "not assessed"
+MISPRINT = "misprint in the paper"  # a printed number that the paper's own data contradict
 # "no significant change" (Section 2.3, sensitivity): the spread of ν_F over a parameter's
 # scan stays below this fraction of the baseline ν_F. The paper quotes ν_F to three
 # significant figures, i.e. to about 0.3 %; 1 % allows for its grid.
@@ -49,6 +58,7 @@ class Claim:
     figure: str | None = None  # results/<figure>.png
     notebook: str | None = None  # "<notebook>#<label>"
     errata: str | None = None  # the errata page's heading anchor
+    forensics: str | None = None  # results/forensics/<forensics>.png: the readings behind it
 
 
 def by_variant(results: Results, check: Callable[[str | None], tuple[bool, str]]) -> Outcome:
@@ -88,7 +98,9 @@ def table1_mean(mass: float) -> Callable[[Results], Outcome]:
         value = (f"mean of the {int(row['n_repeats'])} printed readings "
                  f"{with_error(row['mean_g'], stderr)} g (standard error)")  # fmt: skip
         agrees = bool(row["mean_agrees_with_printed"])
-        return Outcome(value, REPRODUCED if agrees else NOT_REPRODUCED)
+        if not agrees:
+            value += f", not the printed {row['printed_mean_g']:g} g"
+        return Outcome(value, REPRODUCED if agrees else MISPRINT)
 
     return assess
 
@@ -192,6 +204,36 @@ def insignificant(results: Results) -> Outcome:
     return by_variant(results, check)
 
 
+def by_reading(results: Results, outcome: Outcome, criterion: str, detail) -> Outcome:
+    """``outcome``, or where neither the default nor a variant reproduces the claim and the
+    forensic study (results/forensics/membrane_summary.csv) has readings of the tangential
+    operator that reproduce the paper (all four criteria of `model.membrane.forensics`, the
+    claim's ``criterion`` among them): "reproduced only by reading …", the readings named in
+    words (one whose name extends another's is left to the value), and per reading and closure
+    ``detail(row)`` of its summary row."""
+    if outcome.verdict != NOT_REPRODUCED or not results.has("forensics/membrane_summary"):
+        return outcome
+    summary = results.table("forensics/membrane_summary")
+    good = summary[summary["reproduces_paper"] & summary[criterion]]
+    if not len(good):
+        return outcome
+    phrases = [reading_phrase(r) for r in dict.fromkeys(good["candidate"])]
+    shortest = [p for p in phrases if not any(p != q and p.startswith(q) for q in phrases)]
+    readings = tuple((f"reading {reading_phrase(row['candidate'])}, "
+                      f"{closure_name(row['closure'])}", detail(row))
+                     for _, row in good.iterrows())  # fmt: skip
+    verdict = f"{REPRODUCED} only by reading {names(shortest, 'or')}"
+    return replace(outcome, verdict=verdict, variants=outcome.variants + readings)
+
+
+def at_minimum(row: pd.Series) -> str:
+    """Where a forensic summary row has its least ν_F, per τ_max."""
+    columns = [c for c in row.index if c.startswith("c_at_min_tau_")]
+    taus = ", ".join(c.removeprefix("c_at_min_tau_").replace("_", ".") for c in columns)
+    return (f"smallest ν_F at c = {', '.join(parameter(row[c]) for c in columns)} "
+            f"(τ_max = {taus})")  # fmt: skip
+
+
 def minimum_near_eighth(results: Results) -> Outcome:
     def check(variant):
         f6 = results.table("figure6", variant)
@@ -205,7 +247,7 @@ def minimum_near_eighth(results: Results) -> Outcome:
         return ok, (f"smallest ν_F at {where} of the scan c = {span(f6['c'], parameter)} "
                     f"(errors ≤ {f6['nu_F_error'].max():.1e})")  # fmt: skip
 
-    return by_variant(results, check)
+    return by_reading(results, by_variant(results, check), "minimum_near_1_8", at_minimum)
 
 
 def saddles_higher(results: Results) -> Outcome:
@@ -217,7 +259,11 @@ def saddles_higher(results: Results) -> Outcome:
         return ok, (f"ν_F(c < 0) − ν_F(c = 0) = {span(differences)} over every τ_max "
                     f"(errors ≤ {f7['nu_F_error'].max():.1e})")  # fmt: skip
 
-    return by_variant(results, check)
+    def detail(row):
+        return ("ν_F above the cylinder's at every c < 0 and rising as c falls, beyond the "
+                "errors, at every τ_max")
+
+    return by_reading(results, by_variant(results, check), "saddles_higher", detail)
 
 
 def no_maximum(results: Results) -> Outcome:
@@ -273,75 +319,159 @@ def printed_limiting(results: Results) -> Outcome:
 # --- Section 3.3 and the Conclusions --------------------------------------------------------
 
 # the measures of a Section 3.3 quantity: the paper's grid sum, the L² norm over ω, the norm
-# over ω less the edge band (which converges for the shear), the resultant shear force
+# over ω less the edge band (which converges for the shear), the resultant force
 MEASURES = {
     "displacement": ("total_displacement", "displacement_l2", "displacement_l2_band"),
     "shear": ("total_shear", "shear_l2", "shear_l2_band", "shear_resultant"),
+    "normal": ("total_normal", "normal_l2", "normal_l2_band", "normal_resultant"),
     "stress": ("total_stress", "stress_l2", "stress_l2_band"),
 }
 
 
 def measure_name(column: str) -> str:
-    """How a Section 3.3 column measures its quantity."""
+    """How a Section 3.3 column measures its quantity, as the verdicts name it."""
     if column.startswith("total_"):
-        return "grid sum"
-    for suffix, name in (("_l2", "L² norm"), ("_l2_band", "norm less the edge band"),
-                         ("_resultant", "resultant force")):  # fmt: skip
+        return "the paper's grid sum"
+    if column.endswith("_resultant"):
+        return f"the resultant {column.removesuffix('_resultant')} force"
+    for suffix, name in (("_l2_band", "the banded L² norm"), ("_l2", "the L² norm")):
         if column.endswith(suffix):
             return name
     raise ValueError(column)
 
 
-GRID_COLUMNS = ["n_x_contact", "n_theta_contact", "theta_width", "n_r"]
+def study(results: Results) -> pd.DataFrame | None:
+    """results/foundation_grid_study.csv, or None when the study is absent."""
+    if not results.has("foundation_grid_study"):
+        return None
+    return results.table("foundation_grid_study")
 
 
 def figure_grid_changes(results: Results) -> pd.DataFrame | None:
-    """The grid study (results/foundation_grid_study.csv) at each figure's own grid: for every
-    figure and refinement sequence (theta, x, r, width), the relative change of each measure
-    from the figure grid to the next finer one. The figure grid is the one that every
-    sequence of the figure passes through. None when the study is absent."""
-    if not results.has("foundation_grid_study"):
-        return None
-    study = results.table("foundation_grid_study")
-    rows = []
-    for _, part in study.groupby("figure"):
-        grids = [set(map(tuple, seq[GRID_COLUMNS].to_numpy())) for _, seq in
-                 part.groupby("sequence")]  # fmt: skip
-        common = set.intersection(*grids)
-        at = part[[tuple(g) in common for g in part[GRID_COLUMNS].to_numpy()]]
-        rows.append(at)
-    return pd.concat(rows)
+    """The grid study at each figure's own grid (`model.core.grid_error.at_figure_grid`):
+    for every figure and refinement sequence, the relative change of each measure from the
+    figure grid to the next finer one. None when the study is absent."""
+    table = study(results)
+    return None if table is None else at_figure_grid(table)
 
 
-def grid_change(results: Results, column: str) -> float | None:
-    """The largest relative change of ``column`` when the figure grid is refined in any
-    direction, or None where the grid study does not measure it."""
-    changes = figure_grid_changes(results)
-    name = f"{column}_change"
-    if changes is None or name not in changes.columns:
+def robustness(results: Results) -> pd.Series | None:
+    """Per measure, whether its trend with thickness has the same sign on every grid of the
+    forensic study (results/forensics/foundation_summary.csv), or None when it is absent."""
+    if not results.has("forensics/foundation_summary"):
         return None
-    return float(changes[name].abs().max())
+    summary = results.table("forensics/foundation_summary")
+    if "robust" not in summary.columns:
+        return None
+    grids = summary[summary["grid_kind"] != "reading"]
+    return grids.groupby("measure")["robust"].all()
+
+
+def trend_within(values, error: float | None, robust: bool | None = None) -> str:
+    """`trend` of a measure with a relative grid ``error``: steps smaller than the error are
+    not resolved, so 'increases' / 'decreases' when every resolved step goes the way of the
+    change over the scan and that change is resolved: larger than the error, or ``robust``
+    (its sign is the same on every grid of the forensic study, so the trend is the model's,
+    whatever the error of the level); 'is flat within the grid error' when it is not
+    resolved, else 'is not monotone'. Without an error, `trend`."""
+    if error is None:
+        return trend(values)
+    v = np.asarray(values, float)
+    steps = np.diff(v) / np.abs(v[:-1])
+    up, down = (steps > error).any(), (steps < -error).any()
+    change = v[-1] / v[0] - 1
+    if not (robust or abs(change) > error):
+        return "is flat within the grid error"
+    if change > 0 and not down:
+        return "increases"
+    if change < 0 and not up:
+        return "decreases"
+    return "is not monotone"
+
+
+def percent(fraction: float) -> str:
+    """A signed relative change in %, two significant figures (``+6.4 %``, ``−0.80 %``)."""
+    return ("+" if fraction > 0 else "") + number(100 * fraction, 2) + " %"
+
+
+@dataclass(frozen=True)
+class Measured:
+    """One measure's trend along a scan: its column, the trend (`trend_within` its grid
+    error), the change from the first to the last scene (relative), its grid error (relative;
+    None: not studied) and whether its sign is the same on every grid of the forensic study
+    (None: not studied)."""
+
+    column: str
+    trend: str
+    change: float
+    grid_error: float | None
+    robust: bool | None
+
+    def text(self) -> str:
+        notes = [f"{percent(self.change)} over the scan"]
+        if self.grid_error is not None:
+            notes.append(f"grid error {100 * self.grid_error:.2g} %")
+        if self.robust is not None:
+            notes.append("the same sign on every grid" if self.robust
+                         else "its sign changes with the grid")  # fmt: skip
+        return f"{measure_name(self.column)} {self.trend} ({'; '.join(notes)})"
+
+    @property
+    def resolved(self) -> bool:
+        """The change over the scan exceeds the grid error (or no grid error is known), or its
+        sign is the same on every grid."""
+        return bool(self.grid_error is None or abs(self.change) > self.grid_error
+                    or self.robust)  # fmt: skip
+
+
+def names(items: list[str], conjunction: str = "and") -> str:
+    """``a``, ``a and b``, ``a, b and c``."""
+    return items[0] if len(items) == 1 else f"{', '.join(items[:-1])} {conjunction} {items[-1]}"
+
+
+def per_measure(measured: list[Measured], expected: str) -> str:
+    """The verdict on several measures: one word where every measure agrees, else which
+    measures reproduce the trend and which do not (those whose grid error exceeds their
+    change over the scan said so)."""
+    passing = [m for m in measured if m.trend == expected]
+    if len(passing) == len(measured):
+        return REPRODUCED
+    if not passing:
+        return NOT_REPRODUCED
+    contrary = [measure_name(m.column) for m in measured if m not in passing and m.resolved]
+    unresolved = [measure_name(m.column) for m in measured
+                  if m not in passing and not m.resolved]  # fmt: skip
+    verdict = f"{REPRODUCED} by {names([measure_name(m.column) for m in passing])}; not by "
+    if contrary:
+        verdict += names(contrary, "or")
+    if unresolved:
+        whose = "whose grid error exceeds its" if len(unresolved) == 1 else \
+            "whose grid errors exceed their"
+        verdict += (", nor by " if contrary else "") + (
+            f"{names(unresolved, 'or')}, {whose} change over the scan")
+    return verdict
 
 
 def scan_trend(figure: str, scan: str, quantity: str, expected: str, by_thickness: bool):
-    """A conclusion "as <scan> increases, <quantity> <expected>": reproduced when the paper's
-    grid sum and the L² norm both follow it. ``by_thickness``: the scan is a₀, and the
-    thickness a − a₀ grows as a₀ falls."""
+    """A conclusion "as <scan> increases, <quantity> <expected>", judged on each measure of
+    the quantity (`per_measure`). ``by_thickness``: the scan is a₀, and the thickness a − a₀
+    grows as a₀ falls."""
 
     def assess(results: Results) -> Outcome:
         table = results.table(figure).sort_values(scan)
         if by_thickness:
             table = table.iloc[::-1]  # thickness increasing
-        parts, follows = [], []
+        robust = robustness(results) if by_thickness else None
+        measured = []
         for column in MEASURES[quantity]:
-            got = trend(table[column])
-            change = grid_change(results, column)
-            grid = f" (grid error {100 * change:.2g} %)" if change is not None else ""
-            parts.append(f"{measure_name(column)} {got}{grid}")
-            if column.startswith("total_") or column.endswith("_l2"):
-                follows.append(got == expected)
-        verdict = REPRODUCED if all(follows) else NOT_REPRODUCED
-        return Outcome("; ".join(parts), verdict)
+            values, error = table[column], grid_error(study(results), figure, column)
+            sign = None if robust is None or column not in robust.index else robust[column]
+            sign = None if sign is None else bool(sign)
+            measured.append(Measured(column, trend_within(values, error, sign),
+                                     float(values.iloc[-1] / values.iloc[0] - 1), error,
+                                     sign))  # fmt: skip
+        value = "; ".join(m.text() for m in measured)
+        return Outcome(value, per_measure(measured, expected))
 
     return assess
 
@@ -390,10 +520,10 @@ FIXED_CLAIMS = [
           "sensitivity", f"{M4}#figures-4-7", ERRATA_2_3),
     Claim("minimum", "2.3", "Figure 6: “there exists an optimum value of c, where the "
           "coefficient of friction is at a minimum … observed around c = 1/8”",
-          minimum_near_eighth, "figure6", f"{M4}#figures-4-7", ERRATA_2_3),
+          minimum_near_eighth, "figure6", f"{M4}#figures-4-7", ERRATA_2_3, "membrane"),
     Claim("saddles", "2.3", "Figure 7: “saddle-type contact regions lead to significantly "
           "higher values of ν_F than for the zero-curvature case”", saddles_higher, "figure7",
-          f"{M4}#figures-4-7", ERRATA_2_3),
+          f"{M4}#figures-4-7", ERRATA_2_3, "membrane"),
     Claim("no_maximum", "2.3", "“Extending that range yet further to c = −0.02 (not shown) "
           "suggests that no maximum … is attained” (read as c = −0.2)", no_maximum, None,
           f"{M4}#values", ERRATA_2_3),
@@ -410,9 +540,12 @@ FIXED_CLAIMS = [
                      "shear increases: “both the total displacement and the shearing stress on "
                      "the surface of the body increases” (Figure 9)", "figure9", "shear",
                      "increases"),
-    foundation_claim("figure10", "3.3", "Figure 10: “not only does a thicker foundation "
-                     "experience higher shear stresses but increasingly higher normal "
-                     "stresses”", "figure10", "stress", "increases"),
+    foundation_claim("figure10", "3.3", "Figure 10: the total surface stress (shear and "
+                     "normal) rises with the thickness", "figure10", "stress", "increases"),
+    foundation_claim("figure10_shear", "3.3", "Figure 10: “not only does a thicker foundation "
+                     "experience higher shear stresses …”", "figure10", "shear", "increases"),
+    foundation_claim("normal_stresses", "3.3", "“… but increasingly higher normal stresses” "
+                     "(Figure 10)", "figure10", "normal", "increases"),
     Claim("printed_relation", "2.3", "Integral relation (10) as printed, with √2 ν_F in the "
           "friction term, gives the paper's ν_F", printed_relation, None, f"{M4}#values",
           ERRATA_2_2),

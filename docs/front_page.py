@@ -1,19 +1,31 @@
 """The front page's table: one row per claim, with what the paper says, the reproduced value,
-the verdict, and links to the figure, the notebook section and the errata entry."""
+the verdict, and links to the figure, the notebook section, the errata entry and the forensic
+figure; and the tally of the verdicts above it."""
 
+from collections import Counter
 from html import escape
 
-from docs.claims import NOT_ASSESSED, NOT_REPRODUCED, REPRODUCED, outcomes
+from docs.claims import MISPRINT, NOT_ASSESSED, NOT_REPRODUCED, REPRODUCED, outcomes
 from docs.values import Results
+
+# the kinds of verdict, in the tally's order: (CSS class, how the tally names it)
+KINDS = {
+    "verdict-reproduced": REPRODUCED,
+    "verdict-partly": "reproduced in part (by some measures, a variant or a reading only)",
+    "verdict-not": NOT_REPRODUCED,
+    "verdict-misprint": MISPRINT,
+    "verdict-unassessed": NOT_ASSESSED,
+}
 
 
 def verdict_class(verdict: str) -> str:
     """A CSS class per kind of verdict."""
     if verdict == REPRODUCED:
         return "verdict-reproduced"
-    if verdict.startswith(REPRODUCED) or verdict.startswith("reproduced only"):
+    if verdict.startswith(REPRODUCED):  # "(not by …)", "only by …", "by A; not by B"
         return "verdict-partly"
-    return {NOT_REPRODUCED: "verdict-not", NOT_ASSESSED: "verdict-unassessed"}[verdict]
+    return {NOT_REPRODUCED: "verdict-not", MISPRINT: "verdict-misprint",
+            NOT_ASSESSED: "verdict-unassessed"}[verdict]  # fmt: skip
 
 
 def links(claim) -> str:
@@ -25,6 +37,8 @@ def links(claim) -> str:
         parts.append(f'<a href="{page}.html#{label}">notebook</a>')
     if claim.errata:
         parts.append(f'<a href="errata.html#{claim.errata}">errata</a>')
+    if claim.forensics:
+        parts.append(f'<a href="figures/forensics/{claim.forensics}.png">forensic figure</a>')
     return " · ".join(parts)
 
 
@@ -50,3 +64,18 @@ def claims_table(results: Results) -> str:
             "<th>verdict</th><th>see</th></tr>")  # fmt: skip
     return (f'<table class="claims">\n<thead>{head}</thead>\n<tbody>\n' + "\n".join(rows)
             + "\n</tbody>\n</table>")  # fmt: skip
+
+
+def tally(results: Results) -> dict[str, int]:
+    """How many claims have each kind of verdict (`KINDS`; kinds without one left out)."""
+    counts = Counter(verdict_class(o.verdict) for _, o in outcomes(results).values())
+    return {kind: counts[kind] for kind in KINDS if counts[kind]}
+
+
+def tally_html(results: Results) -> str:
+    """The tally as one line of HTML: "Of the N claims of the paper: …"."""
+    counts = tally(results)
+    parts = [f'<span class="{kind}">{n} {escape(KINDS[kind])}</span>'
+             for kind, n in counts.items()]  # fmt: skip
+    return (f'<p class="tally" id="claims-tally">Of the {sum(counts.values())} claims below: '
+            + ", ".join(parts) + ".</p>")  # fmt: skip

@@ -9,6 +9,9 @@ SITE_CODE = [
     *package_code("docs"),
     *INPUT_CHECKS,
     *SECTION_CODE["experiment_extended"], *SECTION_CODE["foundation"],  # the API page's docstrings
+    "model/core/grid_error.py",  # the claims' grid errors
+    "figures/__init__.py",
+    "figures/reading_names.py",  # the claims' readings in words
     *sorted(glob.glob("docs/pages/*.md")),
     "docs/_static/site.css",
     "paper/errata.md",
@@ -20,9 +23,12 @@ FRONT_PAGE_READS = [
     *[f"results/{n}.csv" for n in ("figure3", *MEMBRANE_FIGURES, *FOUNDATION_FIGURES)],
     *[f"results/variants/{v}/{n}.csv" for v in MEMBRANE_VARIANTS for n in MEMBRANE_FIGURES],
     "results/foundation_grid_study.csv",
+    "results/forensics/membrane_summary.csv",  # the readings behind Figures 6-7's verdicts
+    "results/forensics/foundation_summary.csv",  # the robustness of Section 3.3's trends
 ]
 FIGURES_PNG = [f"results/{n}.png" for n in ("figure3", "table1_extended", *MEMBRANE_FIGURES,
-                                            *FOUNDATION_FIGURES)]
+                                            *FOUNDATION_FIGURES)] + [
+               "results/forensics/membrane.png"]  # linked from the claims (docs.build copies it)
 
 
 # page name -> the results files it shows (for its provenance line)

@@ -27,7 +27,9 @@ from docs.values import Results, with_error
 
 ROOT = Path(__file__).parents[1]
 VERDICTS = re.compile(r"^(reproduced( \(not by [\w, ]+\))?|not reproduced|"
-                      r"reproduced only by variant [\w, ]+|not assessed)$")  # fmt: skip
+                      r"reproduced only by variant [\w, ]+|reproduced only by reading .+|"
+                      r"reproduced by .+; not by .+|misprint in the paper|"
+                      r"not assessed)$")  # fmt: skip
 NOTEBOOK_PAGES = sorted(p.stem for p in (ROOT / "paper").glob("[0-9][0-9]_*.py"))
 CONTACT_ANGLE_DEG = 60.0  # the small configuration's, against the paper's 63.5
 
@@ -253,3 +255,58 @@ def test_page_in_chromium(site, page, tmp_path):
         assert report.images, "the page shows no figure"
     if page == "index":
         assert (site / "screenshots" / "index.png").stat().st_size > 10_000
+
+
+# the rows and the tally the front page adds to its claims (docs/claims.py, docs/front_page.py)
+NEW_ROWS = ("normal_stresses", "figure10_shear")
+READ_ROWS = """
+return Array.from(document.querySelectorAll('table.claims tbody tr')).map(tr => ({
+  id: tr.id, visible: tr.offsetHeight > 0,
+  cells: Array.from(tr.cells).map(td => td.innerText.trim()),
+  verdictClass: tr.cells[2].className,
+  links: Array.from(tr.querySelectorAll('a')).map(a => a.getAttribute('href'))}));
+"""
+READ_TALLY = """
+const p = document.getElementById('claims-tally');
+return p ? {text: p.innerText, visible: p.offsetHeight > 0,
+            counts: Array.from(p.querySelectorAll('span')).map(s => parseInt(s.innerText))}
+         : null;
+"""
+
+
+def front_page_in_chromium(site: Path, tmp_path: Path):
+    """The claims table's rows and the tally, as Chromium renders the front page."""
+    driver = chromium(str(tmp_path / "profile"))
+    try:
+        check(driver, site / "index.html")
+        return driver.execute_script(READ_ROWS), driver.execute_script(READ_TALLY)
+    finally:
+        driver.quit()
+
+
+@pytest.mark.slow
+@needs_graphviz
+@needs_chromium
+def test_new_claims_rows_and_tally_in_chromium(site, tmp_path):
+    """The two Figure 10 rows are shown with a verdict per measure; the tally above the table
+    counts every row once; Table 1's 10 g row reads "misprint in the paper"; the rows of
+    Figures 6 and 7 link the forensic figure, which the site holds."""
+    rows, tally = front_page_in_chromium(site, tmp_path)
+    by_id = {r["id"].removeprefix("claim-"): r for r in rows}
+    for key in NEW_ROWS:
+        row = by_id[key]
+        says, value, verdict, _ = row["cells"]
+        assert row["visible"] and says and value, row
+        assert VERDICTS.match(verdict), verdict
+        for measure in ("grid sum", "L² norm", "banded L² norm", "resultant"):
+            assert measure in value, (key, value)
+    assert "normal" in by_id["normal_stresses"]["cells"][0]
+    assert by_id["table1_m10"]["cells"][2] == "misprint in the paper"
+    assert by_id["table1_m10"]["verdictClass"] == "verdict-misprint"
+    for key in ("minimum", "saddles"):
+        forensic = [h for h in by_id[key]["links"] if "forensics" in h]
+        assert forensic == ["figures/forensics/membrane.png"], by_id[key]["links"]
+        assert (site / forensic[0]).stat().st_size > 10_000
+    assert tally and tally["visible"], tally
+    assert sum(tally["counts"]) == len(rows), (tally, len(rows))
+    assert tally["text"].startswith(f"Of the {len(rows)} claims")
