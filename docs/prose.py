@@ -4,7 +4,14 @@ type no number themselves. ``substitutions`` is the table of names."""
 
 import math
 
-from docs.claims import MEMBRANE_SCANS, figure3_slope, figure_grid_changes, outcomes
+from docs.claims import (
+    MEASURES,
+    MEMBRANE_SCANS,
+    figure3_slope,
+    figure_grid_changes,
+    measure_name,
+    outcomes,
+)
 from docs.values import Results, number, parameter, with_error
 
 
@@ -16,7 +23,8 @@ def substitutions(results: Results, config: dict) -> dict[str, str]:
     - ``table1_mM_{mean,printed,ratio,mu}`` for Table 1's applied mass M g;
     - ``figure3_{slope,sigmas,mu_bar}``: the rise of the tension ratio with the mass;
     - ``claim_KEY_{says,value,verdict}`` for each claim of the front page;
-    - ``config_*``: the grids and gradings of the configuration the results were made with.
+    - ``config_*``: the grids and gradings of the configuration the results were made with;
+    - ``robust_*``: the signs of the trends with thickness on every grid (`robustness`).
     """
     subs = {}
     for name, row in results.values().items():
@@ -39,6 +47,7 @@ def substitutions(results: Results, config: dict) -> dict[str, str]:
         subs[f"claim_{name}_value"] = outcome.text()
         subs[f"claim_{name}_verdict"] = outcome.verdict
     subs.update(grid_study(results))
+    subs.update(robustness(results))
     subs.update(membrane_errors(results))
     subs.update(config_numbers(config))
     return subs
@@ -58,6 +67,62 @@ def grid_study(results: Results) -> dict[str, str]:
         for sequence, change in by_sequence.items():
             subs[f"grid_{measure}_{sequence}"] = f"{100 * change:.2g} %"
         subs[f"grid_{measure}"] = f"{100 * by_sequence.max():.2g} %"
+    return subs
+
+
+QUANTITY_NAMES = {"displacement": "displacement", "shear": "shear part",
+                  "normal": "normal part", "stress": "total stress"}  # fmt: skip
+
+
+def measure_words(column: str) -> str:
+    """``the banded L² norm of the shear part`` (a resultant names its quantity itself)."""
+    if column.endswith("_resultant"):
+        return measure_name(column)
+    quantity = next(q for q, columns in MEASURES.items() if column in columns)
+    return f"{measure_name(column)} of the {QUANTITY_NAMES[quantity]}"
+
+
+def listed(items: list[str]) -> str:
+    if not items:
+        return "none"
+    return items[0] if len(items) == 1 else f"{'; '.join(items[:-1])}; and {items[-1]}"
+
+
+def robustness(results: Results) -> dict[str, str]:
+    """The signs of the trends with thickness over the grids of the forensic study
+    (results/forensics/foundation_summary.csv: the figure grid, the grid study's grids, the
+    uniform grids): ``robust_grids`` (how many), ``robust_rising`` / ``robust_falling`` (the
+    measures that rise / fall with thickness on every grid), ``robust_none`` (those whose sign
+    depends on the grid, each with its count), ``robust_MEASURE`` (one measure: "rises on 14
+    of 14 grids"), and ``robust_MEASURE_figure`` (its change on the figure grid)."""
+    if not results.has("forensics/foundation_summary"):
+        return {}
+    summary = results.table("forensics/foundation_summary")
+    if "sign" not in summary.columns:
+        return {}
+    grids = summary[summary["grid_kind"] != "reading"]
+    n = grids["reading"].nunique()
+    subs, rising, falling, varying = {"robust_grids": str(n)}, [], [], []
+    for column in (c for columns in MEASURES.values() for c in columns):
+        part = grids[grids["measure"] == column]
+        if not len(part):
+            continue
+        up, down = int((part["sign"] > 0).sum()), int((part["sign"] < 0).sum())
+        figure = part[part["grid_kind"] == "figure grid"]["change"]
+        if len(figure):
+            subs[f"robust_{column}_figure"] = f"{100 * figure.iloc[0]:+.2g} %".replace("-", "−")
+        if up == len(part):
+            text = f"rises on all {n} grids"
+            rising.append(measure_words(column))
+        elif down == len(part):
+            text = f"falls on all {n} grids"
+            falling.append(measure_words(column))
+        else:
+            text = f"rises on {up} and falls on {down} of the {len(part)} grids"
+            varying.append(f"{measure_words(column)} ({text})")
+        subs[f"robust_{column}"] = text
+    subs.update(robust_rising=listed(rising), robust_falling=listed(falling),
+                robust_none=listed(varying))  # fmt: skip
     return subs
 
 

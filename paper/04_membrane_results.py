@@ -246,10 +246,14 @@ for name in ("figure4", "figure5", "figure6", "figure7", "sensitivity"):
 # saddles. Which computation that a careful author could have written from the printed text
 # does? Every reading of the printed (Λ+μ)∂^β(∇_αu^α) + μΔu^β that we found plausible is a
 # switch in the derivation (`derivations/readings.py`), generated and solved like the derived
-# model (kinetic friction): `derived` (+μKu^β), `no_curvature` (without it), `hodge`
-# (−μKu^β), `componentwise_lb` (Δ the scalar Laplace–Beltrami operator of each component
-# u^β, no connection terms on the vector), `componentwise_lb_lower` (the same with ∂_β for
-# ∂^β), `typo_only` (τ from the printed ∇₂u²) and `printed` (the printed component forms).
+# model (kinetic friction). In words (`figures/reading_names.py`; the code name in brackets):
+# ∇_ατ^αβ read as derived, with the curvature term +μKu^β (`derived`); Δu^β read as the
+# rough Laplacian without it, the printed form (`no_curvature`); Δ read as minus the
+# Hodge–de Rham Laplacian, −μKu^β (`hodge`); **Δu^β read as the Laplace–Beltrami operator of
+# each component** u^β as if it were a scalar, with no connection terms on the vector
+# (`componentwise_lb`), and the same with ∂_β for ∂^β (`componentwise_lb_lower`); ∇₂u² read
+# as printed, τ without Γ²₂₁u¹ (`typo_only`); and the component forms read as printed
+# (`printed`).
 # Each is solved with the derived balance and with relation (10)'s √2; the readings that
 # annihilate the rotation also without a balance row (their own compatibility). Figure 7's
 # scenes each, by collocation as the figures, on the grids of `forensics.membrane.numerics`
@@ -278,8 +282,9 @@ if forensic_summary is not None:
             "saddles_higher", "reproduces_paper", "gauge_spread", "max_abs_slack",
             "max_nu_F_error"]
     print(forensic_summary[show].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
-if forensic is not None:
-    glue_figure("forensics_membrane", forensics_membrane.draw(forensic))
+if forensic is not None:  # the paper's criteria from the forensic job's configuration
+    job = {"forensics": config["forensics"]} if "forensics" in config else None
+    glue_figure("forensics_membrane", forensics_membrane.draw(forensic, forensic_summary, job))
     tau = forensic["tau_max"].min()  # nu_F against c at the smallest tau_max, per reading
     curves = forensic[forensic["tau_max"] == tau].pivot_table(
         index="c", columns=["candidate", "closure"], values="nu_F")
@@ -288,16 +293,22 @@ if forensic is not None:
 
 # %% [markdown]
 # ```{glue:figure} forensics_membrane
-# **Figure 7 under each reading of the tangential operator**, over the derived curves.
+# **Figures 6–7 under each reading of the tangential operator**, one panel per closure and
+# τ_max, each reading a curve named in words; thick: the readings that reproduce the paper
+# (all four criteria). On the panels, the paper's criteria: its baseline ν_F at c = 0 (star),
+# the band of Figure 6's minimum "around c = 1/8" (green), and the cylinder's ν_F (dotted)
+# that the saddles (c < 0, shaded) should exceed.
 # ```
 #
 # **Finding** (paper/errata.md, "Figures 6–7: which reading of the tangential operator gives
-# them", with the numbers). Only the componentwise Laplace–Beltrami readings meet all four
-# criteria, with the derived balance or their own compatibility: `componentwise_lb` puts the
-# minimum near c = 1/8 for every τ_max and gives saddles ν_F well above the cylinder's (the
-# table above). With (10)'s √2 no reading reproduces (its baseline fails). The componentwise
-# operator drops the connection terms of the vector Laplacian: it is not the divergence of a
-# stress, and its slack against the derived balance stays finite. The paper's curvature
+# them", with the numbers). Only Δu^β read as the Laplace–Beltrami operator of each component
+# meets all four criteria (with ∂^β raised or not), with the derived balance or its own
+# compatibility: it puts the minimum near c = 1/8 for every τ_max and gives saddles ν_F well
+# above the cylinder's (the table above). The front page's rows for Figures 6 and 7 say so:
+# {{ claim_minimum_verdict }}; {{ claim_saddles_verdict }}. With (10)'s √2 no reading
+# reproduces (its baseline fails). The componentwise operator drops the connection terms of
+# the vector Laplacian: it is not the divergence of a stress, and its slack against the
+# derived balance stays finite. The paper's curvature
 # conclusions are therefore a property of that reading, not of the derived model, whose ν_F
 # is largest on the cylinder.
 

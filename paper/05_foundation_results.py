@@ -142,8 +142,14 @@ glue_figure("fields", fig)
 # The paper's "total" quantities are sums over the grid nodes of $\bar\omega$ (they grow
 # with the number of nodes); beside them the $L^2(\omega)$ norms with trapezoidal weights,
 # the norms over $\omega$ less a band of {{ config_band_fraction }} of each side's extent
-# along $\partial\omega$, and the resultant shear force. From `results/figureN.csv` when
-# present, otherwise computed here (every scene on the figure grid, about a minute).
+# along $\partial\omega$, and the resultant forces. Figure 10's total stress
+# $T^3_iT^i_3$ is drawn beside its two parts, the shear part $T^3_\alpha T^\alpha_3$ and
+# the normal part $(T^3_3)^2$, whose sum it is at every node (so every measure of the total
+# squared is the sum of the parts' squared: `tests/test_surface_parts.py`). Each panel
+# states the measure's grid error, the largest change from the figure grid to the next finer
+# grid in any direction (the grid study, below), and draws it as error bars. From
+# `results/figureN.csv` when present, otherwise computed here (every scene on the figure
+# grid, about a minute).
 
 # %%
 tables = {}
@@ -152,8 +158,10 @@ for name in ("figure8", "figure9", "figure10"):
     tables[name] = pd.read_csv(path) if path.is_file() else figure_table(config, name)
     nodes = tables[name][["n_x", "n_theta", "n_r"]].iloc[0].tolist()
     print(f"{name}: {'results' if path.is_file() else 'computed here'}, grid {nodes}")
+study_file = RESULTS / "foundation_grid_study.csv"
+grid_study = pd.read_csv(study_file) if study_file.is_file() else None  # the grid errors
 for name, draw in (("figure8", draw8), ("figure9", draw9), ("figure10", draw10)):
-    glue_figure(name, draw(tables[name], config["foundation"]["scene"]))
+    glue_figure(name, draw(tables[name], config["foundation"]["scene"], grid_study=grid_study))
 
 # %% [markdown]
 # ```{glue:figure} figure8
@@ -170,7 +178,10 @@ for name, draw in (("figure8", draw8), ("figure9", draw9), ("figure10", draw10))
 #
 # ```{glue:figure} figure10
 # **Figure 10.** {{ claim_figure10_says }}: **{{ claim_figure10_verdict }}**
-# ({{ claim_figure10_value }}).
+# ({{ claim_figure10_value }}). {{ claim_figure10_shear_says }}:
+# **{{ claim_figure10_shear_verdict }}** ({{ claim_figure10_shear_value }}).
+# {{ claim_normal_stresses_says }}: **{{ claim_normal_stresses_verdict }}**
+# ({{ claim_normal_stresses_value }}).
 # ```
 
 # %%
@@ -208,15 +219,21 @@ claims = [
      "decreases"),
     ("Fig. 10: thickness up (a0 down): total stress increases", t10["total_stress"],
      t10["stress_l2"], "decreases"),
+    ("Fig. 10: thickness up (a0 down): shear part increases", t10["total_shear"],
+     t10["shear_l2"], "decreases"),
+    ("Fig. 10: thickness up (a0 down): normal part increases", t10["total_normal"],
+     t10["normal_l2"], "decreases"),
 ]  # fmt: skip
 for text, total, l2, expected in claims:
     got_total, got_l2 = trend(total), trend(l2)
     verdict = "reproduced" if got_total == expected and got_l2 == expected else "NOT reproduced"
     print(f"{text}: grid sum {got_total}, L2 norm {got_l2} along the scan -> {verdict}")
-# the converging shear measures (the sums and L2 norms are dominated by the singular edges)
+# the converging measures (the sums and L2 norms are dominated by the singular edges)
 for name, t in (("(ii) E_bar scan", t8), ("(iv) a0 scan", t9)):
     print(f"{name}: shear resultant {trend(t['shear_resultant'])}, shear norm over omega "
           f"less the band {trend(t['shear_l2_band'])} along the scan")
+print(f"Fig. 10 a0 scan: normal resultant {trend(t10['normal_resultant'])}, normal norm over "
+      f"omega less the band {trend(t10['normal_l2_band'])} along the scan")
 
 # %% [markdown]
 # ## Equilibrium and the limiting zone
@@ -308,11 +325,14 @@ else:
 forensic = RESULTS / "forensics" / "foundation_summary.csv"
 if forensic.is_file():
     summary = pd.read_csv(forensic)
-    print(summary.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    sums = ("total_displacement", "total_shear", "total_stress")
+    readings = summary[~summary["reading"].str.startswith("study_") & summary["measure"].isin(sums)]
+    print(readings.drop(columns=["grid_kind", "sign", "robust"]).to_string(
+        index=False, float_format=lambda v: f"{v:.4g}"))  # fmt: skip
     values = pd.read_csv(RESULTS / "forensics" / "foundation.csv")
+    values = values[~values["reading"].str.startswith("study_")]
     fig, axes = plt.subplots(1, 3, figsize=(15, 4), layout="constrained")
-    for ax, measure in zip(axes, ("total_displacement", "total_shear", "total_stress"),
-                           strict=True):  # fmt: skip
+    for ax, measure in zip(axes, sums, strict=True):
         for reading, part in values[values["measure"] == measure].groupby("reading", sort=False):
             part = part.sort_values("a0")
             ax.plot(part["a0"], part["value"] / part["value"].iloc[-1], "o-", ms=3,
@@ -339,6 +359,74 @@ else:
 # ω̄), Σ(T³_i)² equals T³_iT^i_3 where the metric of r = a is the identity (the paper's a), and
 # the printed limiting rows move the sums a little with the same trends. No reading gives
 # Figure 10's rising stress (the table above).
+
+# %% [markdown]
+# (robustness)=
+# ## Is a trend the model's or the grid's?
+#
+# The grid sums and the $L^2$ norms of the shear and the total stress are dominated by the
+# singular edges of ω, so their trend with thickness could depend on how the edges are
+# discretised rather than on the model. The forensic study answers it grid by grid
+# (`model/foundation/forensics.py`, `results/forensics/foundation_summary.csv`): every
+# measure of Figures 9–10 (the grid sum, the $L^2$ norm, the banded $L^2$ norm and, for the
+# shear and the normal part, the resultant force) on {{ robust_grids }} grids: the figure
+# grid, every grid of the grid study's sequences through it (refined in θ, x, r, the x-edge
+# layers and the θ-clustering width; the thickest and the thinnest foundation of the sweep
+# on each) and the uniform grids of the paper's size (the whole sweep). The sign of a trend
+# is that of its change from the thinnest to the thickest foundation; a trend is *robust*
+# when its sign is the same on every grid.
+
+# %%
+if forensic.is_file():
+    grids = summary[summary["grid_kind"] != "reading"]
+    signs = grids.pivot_table(index="measure", columns="reading", values="change",
+                              sort=False)  # fmt: skip
+    order = [m for m in ("total_displacement", "displacement_l2", "displacement_l2_band",
+                         "total_shear", "shear_l2", "shear_l2_band", "shear_resultant",
+                         "total_normal", "normal_l2", "normal_l2_band", "normal_resultant",
+                         "total_stress", "stress_l2", "stress_l2_band") if m in signs.index]
+    signs = signs.loc[order]
+    fig, ax = plt.subplots(figsize=(1.0 + 0.62 * signs.shape[1], 0.9 + 0.42 * len(signs)),
+                           layout="constrained")  # fmt: skip
+    ax.imshow(np.sign(signs.to_numpy()), cmap="coolwarm", vmin=-1.6, vmax=1.6, aspect="auto")
+    for (i, j), change in np.ndenumerate(signs.to_numpy()):
+        ax.text(j, i, f"{100 * change:+.1f}", ha="center", va="center", fontsize=7)
+    ax.set_xticks(range(signs.shape[1]), [c.replace("omega", "figure grid")
+                                           for c in signs.columns], rotation=60, ha="right")
+    robust = grids.groupby("measure")["robust"].all()
+    ax.set_yticks(range(len(signs)), [f"{m}{'' if robust[m] else '  (sign varies)'}"
+                                       for m in signs.index])  # fmt: skip
+    ax.set_title("change with thickness (%, thinnest to thickest foundation): red rises, "
+                 "blue falls", fontsize="medium")  # fmt: skip
+    glue_figure("robustness", fig)
+    print(grids.groupby("measure", sort=False).agg(
+        rises=("sign", lambda v: int((v > 0).sum())), falls=("sign", lambda v: int((v < 0).sum())),
+        robust=("robust", "all")).loc[order].to_string())  # fmt: skip
+
+# %% [markdown]
+# ```{glue:figure} robustness
+# **The sign of every trend with thickness on every grid** (Figures 9–10's measures; columns:
+# the figure grid, the grid study's grids, the uniform grids).
+# ```
+#
+# **Which parts of Figures 9–10 are robust** (paper/errata.md, "Figure 10: which trends are
+# the model's and which the grid's"). Rising with thickness on every one of the
+# {{ robust_grids }} grids: {{ robust_rising }}. Falling on every grid: {{ robust_falling }}.
+# The sign depends on the grid for {{ robust_none }}.
+#
+# So the trend of the paper's own measures of the shear and the total stress, the grid sum
+# and the $L^2$ norm, is a property of the grid: they are dominated by the singular edges of
+# ω, and how the edges are discretised decides their sign (on the figure grid the shear's
+# grid sum changes by {{ robust_total_shear_figure }} over the sweep, against a grid error
+# of {{ grid_total_shear }}). Everything else is a property of the model. The displacement
+# rises (iii). The shear away from the edges and its resultant rise: a thicker foundation
+# does take higher shear stresses (iv; Figure 10's first half), by
+# {{ robust_shear_l2_band_figure }} (banded $L^2$ norm) and {{ robust_shear_resultant_figure }}
+# (resultant) on the figure grid. The normal part falls, by every measure and on every grid
+# ({{ robust_normal_l2_figure }} in its $L^2$ norm, {{ robust_normal_resultant_figure }} in
+# its resultant on the figure grid): the paper's "increasingly higher normal stresses" is the
+# opposite of what the model gives. The total stress away from the edges follows its normal
+# part and falls ({{ robust_stress_l2_band_figure }}).
 
 # ## Work against precision: the clustered and the uniform θ-grid
 #

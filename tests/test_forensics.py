@@ -173,3 +173,42 @@ def test_membrane_study_on_a_small_configuration():
     own = summary[summary["closure"] == mf.OWN].iloc[0]
     assert own["max_abs_slack"] == 0.0 and own["gauge_spread"] < 1e-12
     assert np.isfinite(table.select_dtypes("number").to_numpy(float)).all()
+
+
+def test_a_trend_is_robust_only_with_one_sign_on_every_grid():
+    """`robust`: a measure whose sign is the same on the figure grid, the grid study's grids
+    and the uniform grids; a reading of the measures (not a grid) neither counts nor is
+    robust."""
+    import pandas as pd
+
+    from model.foundation.forensics import grid_kind, robust
+
+    rows = [("omega", "a", 1), ("study_x_24", "a", 1), ("uniform_10x30", "a", 1),
+            ("omega", "b", 1), ("study_x_24", "b", -1), ("uniform_10x30", "b", 1),
+            ("omega", "c", -1), ("study_x_24", "c", -1), ("uniform_10x30", "c", -1),
+            ("limiting_printed", "c", 1)]  # fmt: skip
+    summary = pd.DataFrame(rows, columns=["reading", "measure", "sign"])
+    summary["grid_kind"] = summary["reading"].map(grid_kind)
+    got = robust(summary)
+    assert got.tolist() == [True] * 3 + [False] * 3 + [True] * 3 + [False]
+
+
+def test_grid_study_grids_are_named_and_solved_once():
+    """`study_grids`: each grid of the grid study for Figures 9-10 once, the figure grid
+    left out (it is the ``omega`` reading), named by sequence and refined value; an a0 of
+    ``study_a0`` outside the sweep is refused by name."""
+    import pytest
+    from small_config import small_config
+
+    from model.core.errors import ParameterError
+    from model.foundation.forensics import study_grids, study_scenes
+
+    cfg = small_config()
+    grids = study_grids(cfg)
+    assert "study_theta_24" in grids and "study_width_0.1" in grids
+    assert not any(name.endswith("_4") or name == "study_theta_12" for name in grids)
+    assert len(grids) == len({tuple(sorted(map(str, g.items()))) for g in grids.values()})
+    assert [a0 for a0, _ in study_scenes(cfg)] == [0.25, 0.75]
+    cfg["forensics"]["foundation"]["study_a0"] = [0.25, 0.6]
+    with pytest.raises(ParameterError, match="study_a0: 0.6 is not an a0"):
+        study_scenes(cfg)

@@ -253,7 +253,14 @@ def foundation_summary(cfg: dict) -> pd.DataFrame:
                      "grid_kind": grid_kind(reading),
                      "sign": int(np.sign(thick["value"] - thin["value"]))})  # fmt: skip
     summary = pd.DataFrame(rows)
-    on_grids = summary[summary["grid_kind"] != "reading"]
-    robust = on_grids.groupby("measure")["sign"].agg(lambda v: v.nunique() == 1 and v.iloc[0] != 0)
-    summary["robust"] = (summary["grid_kind"] != "reading") & summary["measure"].map(robust)
+    summary["robust"] = robust(summary)
     return summary
+
+
+def robust(summary: pd.DataFrame) -> pd.Series:
+    """Per row of a summary: a grid reading's measure whose ``sign`` is the same nonzero one
+    on every grid reading (False for the other readings)."""
+    on_grids = summary["grid_kind"] != "reading"
+    same = summary[on_grids].groupby("measure")["sign"].agg(
+        lambda v: bool(v.nunique() == 1 and v.iloc[0] != 0))  # fmt: skip
+    return on_grids & summary["measure"].map(same).fillna(False).astype(bool)
