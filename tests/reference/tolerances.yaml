@@ -87,10 +87,17 @@ values:
 # 1-thread references by 1.6e-9 relative in Figure 8's shear_l2_band (4.2e-14 absolute),
 # 4.1e-10 in Figure 9's, 1.1e-10 in Figure 10's stress_l2_band (every other column within
 # 1e-9); hence rtol 1e-8 for those columns.
+# The normal part and Figure 10's shear part (columns after the diagnostics), measured the
+# same way (the references against a run with the default 2 BLAS threads, 2026-12-24): the
+# grid sums, L2 norms and resultants of the normal part within 6.2e-11 relative (default
+# rtol 1e-9); the band norms, as the others, carry more: normal_l2_band 1.3e-10 (Figure 8)
+# and 2.7e-10 (Figures 9, 10), Figure 10's shear_l2_band 6.3e-10 (Figure 9's column, the
+# same scenes); hence rtol 1e-8 for them, as for the other band norms.
 figure8:
   default: {rtol: 1.0e-9, atol: 0.0}
   columns:
     shear_l2_band: {rtol: 1.0e-8, atol: 0.0}
+    normal_l2_band: {rtol: 1.0e-8, atol: 0.0}
     residual: {rtol: 0.0, atol: 1.0e-6}
     multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
     force_imbalance: {rtol: 0.0, atol: 1.0e-9}
@@ -98,6 +105,7 @@ figure9:
   default: {rtol: 1.0e-9, atol: 0.0}
   columns:
     shear_l2_band: {rtol: 1.0e-8, atol: 0.0}
+    normal_l2_band: {rtol: 1.0e-8, atol: 0.0}
     residual: {rtol: 0.0, atol: 1.0e-6}
     multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
     force_imbalance: {rtol: 0.0, atol: 1.0e-9}
@@ -105,6 +113,8 @@ figure10:
   default: {rtol: 1.0e-9, atol: 0.0}
   columns:
     stress_l2_band: {rtol: 1.0e-8, atol: 0.0}
+    shear_l2_band: {rtol: 1.0e-8, atol: 0.0}
+    normal_l2_band: {rtol: 1.0e-8, atol: 0.0}
     residual: {rtol: 0.0, atol: 1.0e-6}
     multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
     force_imbalance: {rtol: 0.0, atol: 1.0e-9}
@@ -131,15 +141,29 @@ forensics/membrane_summary:
 # difference of two sums (~6e-3) its round-off is absolute: with r graded 131072 : 1 the
 # default-threads run differs from the 1-thread reference by 7.7e-12 (1.4e-9 relative);
 # hence atol 1e-10 for it.
+# Since the grid readings report every measure of the figure tables (and the grid study's
+# grids were added), value holds the band norms too: against a run with 2 BLAS threads they
+# moved by up to 6.3e-10 relative on the figure grid (Figure 9's shear_l2_band, the same
+# solves) and 1.2e-10 on the finest grids of the grid study (x_edge 32, theta 120, width
+# 2.5e-6, r 81; the uniform 20 x 60 grid 2e-15), every other measure within 3.5e-11: rtol
+# 1e-8 for value and the summary's value_thick, value_thin, as for the figures' band norms.
+# change = thick/thin - 1 and max_difference_from_omega then carry an absolute noise of
+# about twice that (1.5e-9): atol 1e-8. sign, robust, grid_kind and trend compare exactly:
+# the smallest |change| is 1.6e-3 and the smallest relative step along a sweep 1.5e-5, far
+# above this noise.
 forensics/foundation:
   default: {rtol: 1.0e-9, atol: 0.0}
   columns:
+    value: {rtol: 1.0e-8, atol: 0.0}
     multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
 forensics/foundation_summary:
   default: {rtol: 1.0e-9, atol: 1.0e-12}
   columns:
+    value_thick: {rtol: 1.0e-8, atol: 0.0}
+    value_thin: {rtol: 1.0e-8, atol: 0.0}
+    change: {rtol: 0.0, atol: 1.0e-8}
     max_multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
-    max_difference_from_omega: {rtol: 1.0e-9, atol: 1.0e-10}
+    max_difference_from_omega: {rtol: 1.0e-9, atol: 1.0e-8}
 # The stress tables (model/core/stress.py): value columns are text, a number or `none`; a
 # number in a text column compares with the column's tolerance, `none` only with `none`.
 # outcome, method, asymptotic, grids, grid, checks compare exactly: on every scene the
