@@ -105,12 +105,14 @@ for _rule, _jobs in DRAWINGS.items():
             code=sorted({"figures/__main__.py",
                          *(c for j in _jobs for c in figure_code(FIGURE_JOBS[j].script))}),
             cfg=sorted({drawing_config(FIGURE_JOBS[j]) for j in _jobs if FIGURE_JOBS[j].config}),
+            tables=sorted({p for j in _jobs for _, p in FIGURE_JOBS[j].tables}),
         params:
             drawings=json.dumps([drawing_entry(j) for j in _jobs]),
         output:
             png=[report(f"results/{j}.png", caption=drawing_caption(j),
                         category=FIGURE_JOBS[j].section,
-                        subcategory="variants" if j.startswith("variants") else "figures")
+                        subcategory="variants" if j.startswith("variants") else "figures",
+                        labels=report_labels(j, "figure"))
                  for j in _jobs],
             pdf=[f"results/{j}.pdf" for j in _jobs],
         log:

@@ -36,10 +36,11 @@ def drawing_config(drawing):
 
 
 def drawing_entry(job):
-    """What `python -m figures` draws for ``job``: [script, data, outputs, configuration]."""
+    """What `python -m figures` draws for ``job``: [script, data, outputs, configuration,
+    further tables as [keyword, path] pairs]."""
     d = FIGURE_JOBS[job]
     return [d.script, f"results/{job}.csv", [f"results/{job}.png", f"results/{job}.pdf"],
-            drawing_config(d) if d.config else None]
+            drawing_config(d) if d.config else None, [list(t) for t in d.tables]]
 
 
 def drawing_caption(job):
@@ -47,3 +48,22 @@ def drawing_caption(job):
     parts = PurePosixPath(job).parts
     name = parts[-1] if parts[0] == "variants" else "_".join(parts)
     return f"rules/report/figures/{name}.rst"
+
+
+def report_labels(name, kind="table"):
+    """report(labels=...) of a results/ entry: its name in words and its kind, so that the
+    Snakemake report lists entries by what they are, not by path. ``name``: the path under
+    results/ without suffix, with the rule's wildcards in braces."""
+    import re
+
+    def labels(wildcards):
+        *where, last = name.format(**dict(wildcards.items())).split("/")
+        words = re.sub(r"^(figure|table|arc)(\d[\d.]*)", lambda m: f"{m[1].title()} {m[2]}",
+                       last).replace("_", " ")  # fmt: skip
+        if where[:1] == ["variants"]:
+            words += f" (variant {where[1]})"
+        elif where:
+            words = f"{where[0].replace('_', ' ')}: {words}"
+        return {"result": words, "kind": kind}
+
+    return labels
