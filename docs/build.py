@@ -1,12 +1,13 @@
 """Build the documentation site from the workflow's outputs.
 
-    python -m docs.build --results results --notebooks results/notebooks \
+    python -m docs.build --results results --notebooks results/notebooks/executed \
         --rulegraph results/rulegraph.svg --config results/config.json \
         --pages-json '{"index": [...], ...}' --out results/site
 
 Stages the pages in a scratch directory (docs/pages/*.md, the front page's claims table,
-paper/errata.md, the executed notebooks, the rule graph and the figures) and runs Sphinx on
-it with docs/conf.py; warnings are errors.
+paper/errata.md with any entries waiting in paper/errata.d/, the design decisions and the
+performance page written from their data, the executed notebooks, the rule graph and the
+figures) and runs Sphinx on it with docs/conf.py; warnings are errors.
 """
 
 import json
@@ -17,7 +18,12 @@ import sys
 import tempfile
 from pathlib import Path
 
+import nbformat
+
+from docs.decisions import decisions_page
 from docs.front_page import claims_table, tally_html
+from docs.notebook import without_figure_copies
+from docs.performance import page as performance_page
 from docs.values import Results
 from model.core.command_line import Parser
 from model.core.errors import ParameterError
@@ -25,8 +31,22 @@ from model.core.files import read_json_object, writable
 
 ROOT = Path(__file__).resolve().parents[1]
 PAGES = ROOT / "docs" / "pages"
+ERRATA = ROOT / "paper" / "errata.md"
+ERRATA_D = ROOT / "paper" / "errata.d"
 CLAIMS_MARKER = "<!-- claims table -->"
 TALLY_MARKER = "<!-- claims tally -->"
+
+
+def errata() -> str:
+    """paper/errata.md, with the entries waiting in paper/errata.d/*.md (each a Markdown entry
+    in the errata's format, to be folded into its section) appended under a heading of their
+    own, so that none is lost before it is folded."""
+    text = ERRATA.read_text()
+    waiting = sorted(ERRATA_D.glob("*.md")) if ERRATA_D.is_dir() else []
+    if waiting:
+        text += "\n(errata-waiting)=\n## Entries not yet placed in their section\n\n"
+        text += "\n\n".join(p.read_text().strip() for p in waiting) + "\n"
+    return text
 
 
 def stage(src: Path, args) -> None:
@@ -39,9 +59,14 @@ def stage(src: Path, args) -> None:
         if TALLY_MARKER in text:
             text = text.replace(TALLY_MARKER, tally_html(results))
         (src / page.name).write_text(text)
-    shutil.copy(ROOT / "paper" / "errata.md", src / "errata.md")
-    for notebook in sorted(Path(args.notebooks).glob("*.ipynb")):
-        shutil.copy(notebook, src / notebook.name)
+    (src / "errata.md").write_text(errata())
+    (src / "design.md").write_text(decisions_page())
+    (src / "performance.md").write_text(performance_page(Path(args.results), Path(args.logs),
+                                                         src))  # fmt: skip
+    for path in sorted(Path(args.notebooks).glob("*.ipynb")):
+        notebook = nbformat.read(path, as_version=4)
+        without_figure_copies(notebook)
+        nbformat.write(notebook, src / path.name)
     extra = src.parent / "extra"
     (extra / "figures").mkdir(parents=True)
     shutil.copy(args.rulegraph, src / "rulegraph.svg")
@@ -57,7 +82,9 @@ def stage(src: Path, args) -> None:
 def main(argv: list[str] | None = None) -> int:
     parser = Parser(prog="python -m docs.build", description=__doc__)
     parser.add_argument("--results", default="results")
-    parser.add_argument("--notebooks", default="results/notebooks")
+    parser.add_argument("--notebooks", default="results/notebooks/executed",
+                        help="the executed notebooks (their markdown's substitutions kept)")
+    parser.add_argument("--logs", default="logs", help="the workflow's logs (job times)")
     parser.add_argument("--rulegraph", default="results/rulegraph.svg")
     parser.add_argument("--config", default="results/config.json",
                         help="the workflow's configuration (JSON)")

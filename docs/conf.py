@@ -20,7 +20,8 @@ CONFIG = SETTINGS["config"]
 
 project = "Skin–fabric friction: the paper and its reproduction"
 author = "Jayawardana, Ovenden & Cottenden (2017), reproduced"
-extensions = ["myst_nb", "sphinx-mathjax-offline", "sphinx.ext.autodoc", "sphinx.ext.autosummary"]
+extensions = ["myst_nb", "sphinx-mathjax-offline", "sphinx.ext.autodoc", "sphinx.ext.autosummary",
+              "docs.roles"]
 autodoc_member_order = "bysource"  # the API page (pages/api.md): the models' docstrings
 autosummary_generate = False  # its tables link to the entries on the page itself
 exclude_patterns = ["_settings.json"]

@@ -299,7 +299,7 @@ show(r"\nu_F\big|_{\varrho = 0}", belt.capstan_limit())
 # %% [markdown]
 # For $c \neq 0$ the edge and body terms of (10) and of the derived balance differ too; they
 # do not depend on $u$, so their integrals (the numerator of $\nu_F$) can be compared
-# directly ($\varrho = 0.01$, $\tau_{\max} = 3/2$; 40- and 80-point Gauss–Legendre rules per
+# directly ($\varrho = 1/100$, $\tau_{\max} = 3/2$; 40- and 80-point Gauss–Legendre rules per
 # direction, the difference between the two is printed as the quadrature error).
 
 

@@ -251,7 +251,7 @@ for b in range(2):
 # What it amounts to at the paper's values (Section 3.3: $a = 1$, $h = 10^{-3}$, $\nu_F = 1$,
 # $E = 10^3$, $\nu = 1/4$, $\bar\nu = 0$ so $\bar\lambda = 0$, $\bar\mu = \bar E/2$): the net
 # difference is $(\mu/4 - \bar\mu/(4h))u^\beta/\nu_F^2$, the coefficient of $u^\beta$ is
-# $-(\Lambda+2\mu)/4 = -266.7$ derived and $-(\Lambda+\mu)/4 - 125\bar E$ printed, an extra
+# $-(\Lambda+2\mu)/4 = -\tfrac{800}{3}$ derived and $-(\Lambda+\mu)/4 - 125\bar E$ printed, an extra
 # tangential spring comparable with the coupling $h^{-1}T^\beta_3 \approx 500\bar E\,
 # \partial_3u^\beta$. Its effect on Figures 8–10 is measured by the Section 3 solver
 # (`shell_equations("limiting", "printed")` against `"derived"`).

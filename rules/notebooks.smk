@@ -1,5 +1,7 @@
-# The notebooks of paper/NN_*.py, each executed into results/notebooks/NN_*.ipynb, which the
-# documentation site (rules/docs.smk) renders. NOTEBOOK_INPUTS[name] lists the code, data and
+# The notebooks of paper/NN_*.py, each executed into results/notebooks/executed/NN_*.ipynb,
+# which the documentation site (rules/docs.smk) renders with the values of the results it is
+# built from; rules/docs.smk fills those values into the reader's copy,
+# results/notebooks/NN_*.ipynb, for any notebook viewer. NOTEBOOK_INPUTS[name] lists the code, data and
 # results a notebook reads (default: all of the project's code), NOTEBOOK_SECTIONS[name] the
 # config sections it reads and runs with (results/config/notebooks/<name>.json): so a notebook
 # reruns when, and only when, those change.
@@ -32,7 +34,7 @@ rule notebook:
         ),
         cfg="results/config/notebooks/{name}.json",
     output:
-        "results/notebooks/{name}.ipynb",
+        "results/notebooks/executed/{name}.ipynb",
     log:
         "logs/notebooks/{name}.log",
     benchmark:
@@ -49,4 +51,3 @@ rule notebook:
         "--out {output:q} 2> {log:q}"
 
 
-PAPER_OUTPUTS += expand("results/notebooks/{name}.ipynb", name=NOTEBOOKS)

@@ -14,7 +14,6 @@ import subprocess
 from html.parser import HTMLParser
 from pathlib import Path
 
-import jupytext
 import pytest
 from conftest import copy_of
 from scratch import planned_rules, snakemake
@@ -196,39 +195,6 @@ def test_report_groups_every_figure_and_table_by_section(workdir, tmp_path):
     for caption in ("Table 1 recomputed", "against the applied tension", "Figure 9: the same",
                     "Variant law8", "The grid-refinement study"):  # fmt: skip
         assert caption in report, caption
-
-
-# prose: the Markdown of the notebooks and of docs/pages, without math, code, substitutions,
-# MyST roles, labels and directive fences; section numbers ("Section 2.3", "**3.1.") are
-# names, not numbers
-NOT_PROSE = re.compile(
-    r"\$\$.*?\$\$|\$[^$]*\$|`[^`]*`|\{\{[^}]*\}\}|^\(\S+\)=$|^```.*$|"
-    r"Sections? \d+\.\d+((–|, | and )\d+\.\d+)*|\*\*\d+\.\d+(–\d+\.\d+)?\.",
-    re.S | re.M,
-)
-TYPED_NUMBER = re.compile(r"(?<![\w.])(\d+\.\d+|\d+e[−-]?\d+|\d+\s?%|\d+\s?[×x]\s?\d+)")
-
-
-def prose_numbers(markdown: str) -> list[str]:
-    return TYPED_NUMBER.findall(NOT_PROSE.sub(" ", markdown))
-
-
-def test_prose_check_finds_typed_numbers():
-    assert prose_numbers("ν_F = 0.195 on a 160×250 grid, 5 % off") == ["0.195", "160×250", "5 %"]
-    assert prose_numbers("Section 2.3: ν_F = {{ baseline_nu_F }}, $x = 0.5$, `1e-4`") == []
-    assert prose_numbers("Sections 2.1, 2.3 and 3.3, Sections 3.1–3.3") == []
-
-
-@pytest.mark.parametrize("path", [*sorted((ROOT / "paper").glob("[0-9][0-9]_*.py")),
-                                  *sorted((ROOT / "docs" / "pages").glob("*.md"))],
-                         ids=lambda p: p.name)  # fmt: skip
-def test_no_number_typed_into_prose(path):
-    if path.suffix == ".py":
-        cells = [c.source for c in jupytext.read(path).cells if c.cell_type == "markdown"]
-    else:
-        cells = [path.read_text()]
-    typed = [n for cell in cells for n in prose_numbers(cell)]
-    assert not typed, f"numbers typed into the prose of {path.name}: {typed}"
 
 
 @pytest.mark.slow

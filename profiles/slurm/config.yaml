@@ -46,6 +46,7 @@ set-resources:
   membrane_curvature_data_printed: {runtime: 6, mem_mb: 600}  # measured: 1 jobs, longest 119.9 s, max_rss 206 MB
   membrane_data: {runtime: 5, mem_mb: 600}  # measured: 10 jobs, longest 86.4 s, max_rss 217 MB
   notebook: {runtime: 5, mem_mb: 700}  # measured: 3 jobs, longest 34.4 s, max_rss 252 MB
+  notebook_reader_copy: {runtime: 5, mem_mb: 1000}  # not measured: the profile's value kept
   rulegraph: {runtime: 5, mem_mb: 1000}  # not measured: the profile's value kept
   stress: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
   stress_data: {runtime: 5, mem_mb: 1800}  # not measured: the profile's value kept
