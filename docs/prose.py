@@ -12,6 +12,7 @@ from docs.claims import (
     measure_name,
     outcomes,
 )
+from docs.effects import effects
 from docs.values import Results, number, parameter, with_error
 
 
@@ -24,7 +25,8 @@ def substitutions(results: Results, config: dict) -> dict[str, str]:
     - ``figure3_{slope,sigmas,mu_bar}``: the rise of the tension ratio with the mass;
     - ``claim_KEY_{says,value,verdict}`` for each claim of the front page;
     - ``config_*``: the grids and gradings of the configuration the results were made with;
-    - ``robust_*``: the signs of the trends with thickness on every grid (`robustness`).
+    - ``robust_*``: the signs of the trends with thickness on every grid (`robustness`);
+    - the errata's effects of each difference (`docs.effects`).
     """
     subs = {}
     for name, row in results.values().items():
@@ -50,6 +52,7 @@ def substitutions(results: Results, config: dict) -> dict[str, str]:
     subs.update(robustness(results))
     subs.update(membrane_errors(results))
     subs.update(config_numbers(config))
+    subs.update(effects(results, config))
     return subs
 
 

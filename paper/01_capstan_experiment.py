@@ -28,7 +28,18 @@
 # own); the workflow writes the same numbers to `results/table1.csv` and
 # `results/figure3.csv`.
 
-# %%
+# %% tags=["remove-cell"]
+# The notebook reads config/, data/ and results/ by paths from the repository root: it runs
+# there wherever it is opened (paper/ in Jupyter, the root in the workflow).
+import os
+import sys
+from pathlib import Path
+
+ROOT = next(p for p in (Path.cwd(), *Path.cwd().parents) if (p / "Snakefile").is_file())
+os.chdir(ROOT)
+sys.path.insert(0, str(ROOT))
+
+# %% tags=["remove-input"]
 import math
 
 import numpy as np
@@ -83,7 +94,7 @@ for _, row in disagree.iterrows():
 # single coefficient of friction $\bar\mu$ fitted to all twenty repeats (least squares in
 # $\ln\delta\tau$). The right panel shows the coefficient of friction each reading implies.
 
-# %%
+# %% tags=["remove-input"]
 f3 = figure3_data(config)
 glue_figure("figure3", draw(f3))
 
@@ -150,11 +161,11 @@ print(f"fitted capstan coefficient mu_bar = {mu_bar:.4f}; the per-mass means spa
 # the hanging part of the strip, of unknown length, would add its weight to $T_0$ and lower
 # every coefficient further, most at the lightest mass.
 
-# %%
-from myst_nb import glue  # noqa: E402
+# %% tags=["hide-input"]
+from myst_nb import glue
 
-from figures.table1_extended import draw as draw_extended  # noqa: E402
-from model.experiment.extended import table1_extended  # noqa: E402
+from figures.table1_extended import draw as draw_extended
+from model.experiment.extended import table1_extended
 
 extended = config["experiment"]["extended"]
 print(f"assumed: areal densities {extended['densities_gsm']} g/m^2, radii {extended['radii_m']} m, "
@@ -171,7 +182,7 @@ t1x.groupby("applied_mass_g")[["beta", "mu_capstan", "nu_F_belt", "relative_chan
 # assumed radius. Right: the relative change $\nu_F/\mu - 1$ of every row against $\beta$.
 # ```
 
-# %%
+# %% tags=["hide-input"]
 light, heavy = t1x["applied_mass_g"].min(), t1x["applied_mass_g"].max()
 worst = t1x.loc[t1x["beta"].idxmax()]  # the lightest mass, heaviest fabric, largest radius
 

@@ -30,7 +30,18 @@
 # holds each comparison and `paper/errata.md` records the disagreements. The derivation is
 # done for an undefined profile $\varphi(x^1)$, so agreement holds for every $\varphi$.
 
-# %%
+# %% tags=["remove-cell"]
+# The notebook reads config/, data/ and results/ by paths from the repository root: it runs
+# there wherever it is opened (paper/ in Jupyter, the root in the workflow).
+import os
+import sys
+from pathlib import Path
+
+ROOT = next(p for p in (Path.cwd(), *Path.cwd().parents) if (p / "Snakefile").is_file())
+os.chdir(ROOT)
+sys.path.insert(0, str(ROOT))
+
+# %% tags=["hide-input"]
 import time
 
 import numpy as np

@@ -28,17 +28,28 @@
 # (raised index); $\bar\Delta u^j$ and $\Delta u^\beta$ are the vector (rough) Laplacians
 # $g^{ik}\bar\nabla_i\bar\nabla_k u^j$ and $a^{\alpha\gamma}\nabla_\alpha\nabla_\gamma u^\beta$.
 
-# %%
+# %% tags=["remove-cell"]
+# The notebook reads config/, data/ and results/ by paths from the repository root: it runs
+# there wherever it is opened (paper/ in Jupyter, the root in the workflow).
+import os
+import sys
+from pathlib import Path
+
+ROOT = next(p for p in (Path.cwd(), *Path.cwd().parents) if (p / "Snakefile").is_file())
+os.chdir(ROOT)
+sys.path.insert(0, str(ROOT))
+
+# %% tags=["hide-input"]
 import time
 
 import sympy as sp
 from IPython.display import Math, display
 
 start = time.perf_counter()
-from derivations import elasticity, shell  # noqa: E402
-from derivations import foundation as fnd  # noqa: E402
-from derivations.foundation import SPACE, U, lam_bar, mu_bar, u1, u2, u3, x1, x2, x3  # noqa: E402
-from derivations.shell import SURFACE, UT, Lambda, a, h, mu, nu_F  # noqa: E402
+from derivations import elasticity, shell
+from derivations import foundation as fnd
+from derivations.foundation import SPACE, U, lam_bar, mu_bar, u1, u2, u3, x1, x2, x3
+from derivations.shell import SURFACE, UT, Lambda, a, h, mu, nu_F
 
 sets = {"foundation": fnd.foundation_equations()}
 for case in ("bonded", "limiting"):

@@ -52,7 +52,18 @@
 # This notebook reads `results/*.csv` (and `results/variants/*/`) when the workflow has made
 # them; otherwise it computes only the small cases below and says what is missing.
 
-# %%
+# %% tags=["remove-cell"]
+# The notebook reads config/, data/ and results/ by paths from the repository root: it runs
+# there wherever it is opened (paper/ in Jupyter, the root in the workflow).
+import os
+import sys
+from pathlib import Path
+
+ROOT = next(p for p in (Path.cwd(), *Path.cwd().parents) if (p / "Snakefile").is_file())
+os.chdir(ROOT)
+sys.path.insert(0, str(ROOT))
+
+# %% tags=["remove-input"]
 import warnings
 from dataclasses import replace
 from pathlib import Path
@@ -60,14 +71,14 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import pandas as pd  # noqa: E402
-from myst_nb import glue  # noqa: E402
+import pandas as pd
+from myst_nb import glue
 
-from docs.notebook import config_source, glue_figure, workflow_config  # noqa: E402
-from model.membrane.belt import belt_nu_F, capstan_nu_F  # noqa: E402
-from model.membrane.grid_sequence import Plan, nu_F_on_grids  # noqa: E402
-from model.membrane.scene import Numerics, Scene  # noqa: E402
-from model.membrane.solver import solve  # noqa: E402
+from docs.notebook import config_source, glue_figure, workflow_config
+from model.membrane.belt import belt_nu_F, capstan_nu_F
+from model.membrane.grid_sequence import Plan, nu_F_on_grids
+from model.membrane.scene import Numerics, Scene
+from model.membrane.solver import solve
 
 warnings.filterwarnings("ignore", category=RuntimeWarning)
 config = workflow_config()
@@ -103,7 +114,7 @@ print(f"belt equation, rho = 0: {belt_nu_F(scene.tau_max, rho=0.0, V=scene.V):.6
 #
 # u² on ∂ω_T0 is fixed (mean) to an offset a; the rigid rotation should not matter.
 
-# %%
+# %% tags=["hide-input"]
 rows = []
 for a in (-1e-4, 0.0, 1e-4, 1e-3):
     for friction in ("law8", "kinetic"):
@@ -162,8 +173,8 @@ if values is not None:
 # (figures-4-7)=
 # ## Figures 4–7 and the sensitivity study (default: derived, kinetic)
 
-# %%
-from figures import figure4, figure5, figure6, figure7, sensitivity  # noqa: E402
+# %% tags=["hide-input"]
+from figures import figure4, figure5, figure6, figure7, sensitivity
 
 data = {name: table(name) for name in ("figure4", "figure5", "figure6", "figure7",
                                         "sensitivity")}
@@ -271,8 +282,8 @@ for name in ("figure4", "figure5", "figure6", "figure7", "sensitivity"):
 # rotation): zero to round-off for the
 # readings that annihilate the rotation, not for the others.
 
-# %%
-from figures import forensics_membrane  # noqa: E402
+# %% tags=["hide-input"]
+from figures import forensics_membrane
 
 forensic_summary = table("forensics/membrane_summary")
 forensic = table("forensics/membrane")
@@ -329,12 +340,12 @@ if forensic is not None:  # the paper's criteria from the forensic job's configu
 # table below; the errata, "Chebyshev collocation, the default", give the measurements);
 # law (8), singular where u = 0, gains from none of them and keeps second order.
 
-# %%
+# %% tags=["hide-input"]
 wp = RESULTS / "work_precision" / "membrane.csv"  # a `snakemake --cores 2 benchmarks` run's
 if not wp.exists():  # else the committed one's (benchmarks/results/: machine and BLAS kernels)
     wp = Path("benchmarks") / "results" / "work_precision" / "membrane.csv"
 if wp.exists():
-    from figures.work_precision import draw as draw_wp  # noqa: E402
+    from figures.work_precision import draw as draw_wp
 
     work = pd.read_csv(wp)
     glue_figure("work_precision_membrane", draw_wp(work))
@@ -394,11 +405,11 @@ if stress is not None:
 # the largest β: the weight carries part of the tension), while curvature moves it from the
 # cylinder's by at most {glue:text}`chart_curvature_shift`.
 
-# %%
+# %% tags=["hide-input"]
 error_table = RESULTS / "chart" / "interpolation_error.csv"
 if error_table.exists():
-    from figures.chart import draw as draw_chart  # noqa: E402
-    from model.membrane.chart import Chart, interpolate, read  # noqa: E402
+    from figures.chart import draw as draw_chart
+    from model.membrane.chart import Chart, interpolate, read
 
     errors = pd.read_csv(error_table)
     charts = [Chart(read(RESULTS / "chart" / f"arc{arc:g}.csv"), row.stated_error_nu_F)

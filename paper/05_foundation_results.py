@@ -62,7 +62,18 @@
 #   while $g \le 0$; it stops when the map is unchanged after a converged Newton step (the
 #   discrete KKT conditions); a scene that is bonded after the first solve stops there.
 
-# %%
+# %% tags=["remove-cell"]
+# The notebook reads config/, data/ and results/ by paths from the repository root: it runs
+# there wherever it is opened (paper/ in Jupyter, the root in the workflow).
+import os
+import sys
+from pathlib import Path
+
+ROOT = next(p for p in (Path.cwd(), *Path.cwd().parents) if (p / "Snakefile").is_file())
+os.chdir(ROOT)
+sys.path.insert(0, str(ROOT))
+
+# %% tags=["remove-input"]
 from dataclasses import replace
 from pathlib import Path
 
@@ -94,7 +105,7 @@ num = numerics(config)
 # $r = a$, and the bonded/limiting map. From `results/fields/` when the workflow has run,
 # otherwise computed here on the figure grid (a few seconds).
 
-# %%
+# %% tags=["hide-input"]
 field_file = RESULTS / "fields" / "figure8" / "figure8_E_foundation_10.npz"
 if field_file.is_file():
     f = dict(np.load(field_file))
@@ -151,7 +162,7 @@ glue_figure("fields", fig)
 # `results/figureN.csv` when present, otherwise computed here (every scene on the figure
 # grid, about a minute).
 
-# %%
+# %% tags=["hide-input"]
 tables = {}
 for name in ("figure8", "figure9", "figure10"):
     path = RESULTS / f"{name}.csv"
@@ -321,7 +332,7 @@ else:
 # * `uniform_<n_x>x<n_θ>`: a uniform second-order grid in x, θ and r (finite differences in
 #   θ, N_r from the x-spacing), the paper's "modestly fine grid", at two sizes.
 
-# %%
+# %% tags=["hide-input"]
 forensic = RESULTS / "forensics" / "foundation_summary.csv"
 if forensic.is_file():
     summary = pd.read_csv(forensic)
@@ -438,7 +449,7 @@ if forensic.is_file():
 # geometric grading in x and r the uniform θ-grid is far off: that grading resolves the
 # edges only where θ is clustered too (the errata, Section 3.3, give the measurements).
 
-# %%
+# %% tags=["hide-input"]
 wp = RESULTS / "work_precision" / "foundation.csv"  # a `snakemake --cores 2 benchmarks` run's
 if not wp.is_file():  # else the committed one's (benchmarks/results/: machine and BLAS kernels)
     wp = Path("benchmarks") / "results" / "work_precision" / "foundation.csv"
