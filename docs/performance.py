@@ -97,8 +97,9 @@ def job_times(logs: Path) -> pd.DataFrame:
         table = pd.read_csv(path, sep="\t")
         if len(table) and "s" in table:
             last = table.iloc[-1]
-            rows.append({"job": str(path.relative_to(logs / "benchmarks").with_suffix("")),
-                         "rule": path.relative_to(logs / "benchmarks").parts[0],
+            rule, *rest = path.relative_to(logs / "benchmarks").with_suffix("").parts
+            job = rule if rest == [rule] else f"{rule}: {'/'.join(rest)}"
+            rows.append({"job": job, "rule": rule,
                          "s": float(last["s"]),
                          "max_rss": float(last.get("max_rss", float("nan")))})  # fmt: skip
     columns = ["job", "rule", "s", "max_rss"]

@@ -6,8 +6,9 @@ site's substitutions nor MyST-NB's glue.
         --config results/config.json --out results/notebooks/NN.ipynb
 
 In each markdown cell ``{{ name }}`` becomes the site's value (`docs.prose.substitutions`,
-read from ``--results``), ``{glue:text}`key``` the text the notebook glued under ``key``, and a
-``{glue:figure}`` block its caption in italics (the figure itself is the image output of the
+read from ``--results``), ``{glue:text}`key``` the text the notebook glued under ``key``, a
+value quoted from the paper (``{printed}`0.195```) plain text, and a ``{glue:figure}`` block its
+caption in italics (the figure itself is the image output of the
 cell that drew it, `docs.notebook.glue_figure`). The site renders the executed notebook,
 whose markdown keeps the substitutions, so that it shows the values of the results it is built
 from.
@@ -27,6 +28,7 @@ from model.core.files import read_json_object, writable
 
 SUBSTITUTION = re.compile(r"\{\{\s*(\w+)\s*\}\}")
 GLUE_TEXT = re.compile(r"\{glue:text\}`([^`:]+)(?::([^`]+))?`")
+PRINTED = re.compile(r"\{printed\}`([^`]*)`")  # a value quoted from the paper (docs/roles.py)
 GLUE_FIGURE = re.compile(r"^(`{3,}|:{3,})\{glue:figure\}[^\n]*\n(.*?)^\1[ \t]*$", re.S | re.M)
 RECORD = "application/papermill.record/text/plain"
 
@@ -64,7 +66,7 @@ def fill(markdown: str, values: dict[str, str], glued: dict[str, str]) -> str:
             raise ParameterError(f"no glued value named {key!r} in the notebook")
         return format(float(glued[key]), spec) if spec else glued[key]
 
-    text = GLUE_FIGURE.sub(caption, markdown)
+    text = PRINTED.sub(r"\1", GLUE_FIGURE.sub(caption, markdown))
     return SUBSTITUTION.sub(value, GLUE_TEXT.sub(glue, text))
 
 

@@ -11,42 +11,45 @@
 # %% [markdown]
 # # Section 2.3 — the membrane on a rigid surface of revolution: ν_F, Figures 4–7
 #
-# A membrane under traction τ0 on x² = −π/2 and τ_max on x² = 0 is dragged at constant speed
-# V over σ = (x¹, φ sin x², φ cos x²), φ = r0 − 16c(x¹/l − ½)⁴. The unknowns are the
-# residual displacement (u¹, u²) and ν_F. The equations (`derivations/membrane.py`, generated
-# into `model/generated/membrane_*.py`) are the tangential balances (2) with f³ from the
-# normal balance (3), a friction law, the traction and zero-shear rows of Section 2.3, and the
-# global balance (compatibility (5) with the rotation about the axis) that fixes ν_F. The
-# solver (`model/membrane/solver.py`) is Newton's method on the bordered Jacobian (Chebyshev
+# A membrane under traction $\tau_0$ on $x^2 = -\pi/2$ and $\tau_{\max}$ on $x^2 = 0$ is
+# dragged at constant speed $V$ over $\sigma = (x^1, \varphi\sin x^2, \varphi\cos x^2)$,
+# $\varphi = r_0 - 16c\,(x^1/l - \tfrac12)^4$. The unknowns are the residual displacement
+# $(u^1, u^2)$ and $\nu_F$. The equations (`derivations/membrane.py`, generated into
+# `model/generated/membrane_*.py`) are the tangential balances (2) with $f^3$ from the normal
+# balance (3), a friction law, the traction and zero-shear rows of Section 2.3, and the global
+# balance (compatibility (5) with the rotation about the axis) that fixes $\nu_F$. The solver
+# (`model/membrane/solver.py`) is Newton's method on the bordered Jacobian (Chebyshev
 # collocation by default, `model/membrane/grid.py`; finite differences of order 2 or 4
 # selectable; half width with symmetry rows); see its docstring.
 #
 # **Choices (the defaults in `config/config.yaml`).**
 #
-# * Equations *as derived* (the derivation governs; *printed* — the component forms and (10)
-#   with its √2 — is the variant `results/variants/printed/`).
-# * Friction **against the sliding velocity** (the kinetic reading, f^β = −ν_F f³ v^β/|v|,
-#   v = (0, V/ψ₂)), not the paper's law (8) f^β = −ν_F f³ u^β/|u| (variant
-#   `results/variants/law8/`). The argument, with the measurements below: (i) a membrane
-#   *dragged at constant speed* slides everywhere along v, and Coulomb's kinetic friction
-#   opposes the sliding velocity; the residual displacement u is the elastic deformation,
-#   not the slip. (ii) Law (8) makes ν_F depend on the rigid rotation of the pure-traction
-#   problem (u² → u² + a changes the direction u/|u| but not the physics): over the offsets
-#   of the gauge study below ν_F moves by {glue:text}`gauge_spread_law8`, so law (8) needs a
-#   gauge the paper does not give beyond "u²|∂ω_T0 ≤ 0"; the kinetic reading moves by
-#   {glue:text}`gauge_spread_kinetic`, round-off. (iii) u/|u| is discontinuous where u = 0
-#   (the gauge), which limits law (8) to first or second order with non-monotone grid
+# * Equations *as derived* (the derivation governs; *printed*, the component forms and (10)
+#   with its $\sqrt 2$, is the variant `results/variants/printed/`).
+# * Friction **against the sliding velocity** (the kinetic reading,
+#   $f^\beta = -\nu_F f^3 v^\beta/|v|$, $v = (0, V/\psi_2)$), not the paper's law (8)
+#   $f^\beta = -\nu_F f^3 u^\beta/|u|$ (variant `results/variants/law8/`). The argument, with
+#   the measurements below: (i) a membrane *dragged at constant speed* slides everywhere
+#   along $v$, and Coulomb's kinetic friction opposes the sliding velocity; the residual
+#   displacement $u$ is the elastic deformation, not the slip. (ii) Law (8) makes $\nu_F$
+#   depend on the rigid rotation of the pure-traction problem ($u^2 \to u^2 + a$ changes the
+#   direction $u/|u|$ but not the physics): over the offsets of the gauge study below $\nu_F$
+#   moves by {glue:text}`gauge_spread_law8`, so law (8) needs a gauge the paper does not give
+#   beyond "$u^2|_{\partial\omega_{T_0}} \le 0$"; the kinetic reading moves by
+#   {glue:text}`gauge_spread_kinetic`, round-off. (iii) $u/|u|$ is discontinuous where
+#   $u = 0$ (the gauge), which limits law (8) to first or second order with non-monotone grid
 #   sequences (error estimates up to {{ errors_law8 }} across Figures 4–7); the kinetic
 #   reading is smooth, and Chebyshev collocation converges fast on it (error estimates up to
-#   {{ errors_default }}). (iv) At c = 0 the kinetic reading *is* the belt equation, exactly
-#   (tested). The paper's {{ baseline_nu_F_paper_value }} is what the kinetic reading gives
-#   ({{ baseline_nu_F }}); law (8) gives {{ baseline_nu_F_law8 }} with the tightest gauge.
-#   That agreement is a consequence, not the reason.
-# * Gauge: u² = 0 at the corners of ∂ω_T0 (for law (8) the tightest rotation with the paper's
-#   u²|∂ω_T0 ≤ 0; immaterial for the kinetic reading).
-# * Scheme and grids: Chebyshev collocation on (n1, n2) = {{ config_membrane_grids }}, one
+#   {{ errors_default }}). (iv) At $c = 0$ the kinetic reading *is* the belt equation,
+#   exactly (tested). The paper's {{ baseline_nu_F_paper_value }} is what the kinetic reading
+#   gives ({{ baseline_nu_F }}); law (8) gives {{ baseline_nu_F_law8 }} with the tightest
+#   gauge. That agreement is a consequence, not the reason.
+# * Gauge: $u^2 = 0$ at the corners of $\partial\omega_{T_0}$ (for law (8) the tightest
+#   rotation with the paper's $u^2|_{\partial\omega_{T_0}} \le 0$; immaterial for the kinetic
+#   reading).
+# * Scheme and grids: Chebyshev collocation on $(n_1, n_2)$ = {{ config_membrane_grids }}, one
 #   further refinement where the error estimate (the larger of the last two differences)
-#   exceeds {{ config_target_error }} or the sequence does not contract; c = 0 scenes by the
+#   exceeds {{ config_target_error }} or the sequence does not contract; $c = 0$ scenes by the
 #   belt equation. Law (8) keeps second-order differences (its variant's grids).
 #
 # This notebook reads `results/*.csv` (and `results/variants/*/`) when the workflow has made
@@ -98,10 +101,14 @@ scene = Scene(**config["membrane"]["scene"])
 
 # %% [markdown]
 # (belt)=
-# ## The belt equation (c = 0) and the capstan value
+# ## The belt equation ($c = 0$) and the capstan value
 #
-# For c = 0 a strip on the cylinder obeys dT/dθ = ν_F (T + ϱ g r0 cos θ − ϱV²) − ϱ g r0 sin θ,
-# T(−π/2) = τ0 (`derivations/belt.py`, from the balance of an element), with T(0) = τ_max.
+# For $c = 0$ a strip on the cylinder obeys
+#
+# $$\frac{dT}{d\theta} = \nu_F\,(T + \varrho g r_0\cos\theta - \varrho V^2)
+#   - \varrho g r_0\sin\theta, \qquad T(-\pi/2) = \tau_0,\quad T(0) = \tau_{\max}$$
+#
+# (`derivations/belt.py`, from the balance of an element).
 
 # %%
 belt = belt_nu_F(scene.tau_max, scene.tau0, scene.r0, scene.rho, scene.g, scene.V)
@@ -112,7 +119,8 @@ print(f"belt equation, rho = 0: {belt_nu_F(scene.tau_max, rho=0.0, V=scene.V):.6
 # %% [markdown]
 # ## Gauge dependence: law (8) against the kinetic reading (computed here)
 #
-# u² on ∂ω_T0 is fixed (mean) to an offset a; the rigid rotation should not matter.
+# $u^2$ on $\partial\omega_{T_0}$ is fixed (its mean) to an offset $a$; the rigid rotation
+# should not matter.
 
 # %% tags=["hide-input"]
 rows = []
@@ -128,7 +136,7 @@ glue("gauge_spread_law8", f"{spread['law8']:.4f}", display=False)
 glue("gauge_spread_kinetic", f"{spread['kinetic']:.1e}", display=False)
 
 # %% [markdown]
-# ## Newton's residual history (plain Newton) and ε-independence of law (8)
+# ## Newton's residual history (plain Newton) and $\varepsilon$-independence of law (8)
 
 # %%
 for friction in ("kinetic", "law8"):
@@ -141,8 +149,8 @@ for eps in (1e-5, 1e-6, 1e-8):
 # %% [markdown]
 # ## Convergence (computed here, small grids): a barrel scene and the baseline
 #
-# The kinetic reading on a barrel scene (x¹ refined with x², the default's aspect), and the
-# c = 0 baseline against the belt equation; law (8) at the baseline for comparison.
+# The kinetic reading on a barrel scene ($x^1$ refined with $x^2$, the default's aspect), and
+# the $c = 0$ baseline against the belt equation; law (8) at the baseline for comparison.
 
 # %%
 for label, sc, num, grids in (
@@ -235,10 +243,10 @@ for name in ("figure4", "figure5", "figure6", "figure7", "sensitivity"):
 # 1. {{ claim_baseline_says }}: **{{ claim_baseline_verdict }}** — {{ claim_baseline_value }}.
 #    Law (8) moves with the gauge (above).
 # 2. {{ claim_below_capstan_says }}: **{{ claim_below_capstan_verdict }}** —
-#    {{ claim_below_capstan_value }}: the membrane's weight and ϱV².
+#    {{ claim_below_capstan_value }}: the membrane's weight and $\varrho V^2$.
 # 3. {{ claim_capstan_limit_says }}: **{{ claim_capstan_limit_verdict }}** —
-#    {{ claim_capstan_limit_value }}. Law (8) stays above the capstan value at ϱ = 0 (the
-#    lateral tilt of u/|u| from the Poisson contraction).
+#    {{ claim_capstan_limit_value }}. Law (8) stays above the capstan value at $\varrho = 0$
+#    (the lateral tilt of $u/|u|$ from the Poisson contraction).
 # 4. {{ claim_insignificant_says }}: **{{ claim_insignificant_verdict }}** —
 #    {{ claim_insignificant_value }}.
 # 5. {{ claim_minimum_says }}: **{{ claim_minimum_verdict }}** — {{ claim_minimum_value }}.
@@ -247,8 +255,9 @@ for name in ("figure4", "figure5", "figure6", "figure7", "sensitivity"):
 #    {{ claim_no_maximum_value }} (values.csv rows extension_*; the paper's value of c lies
 #    inside Figure 7's range, so it is read as the next decade).
 #
-# The minimum near c = 1/8 and the higher saddles are what the printed operator gives when
-# Δu^β is read as the scalar Laplace–Beltrami operator of each component (next section).
+# The minimum near $c = 1/8$ and the higher saddles are what the printed operator gives when
+# $\Delta u^\beta$ is read as the scalar Laplace–Beltrami operator of each component (next
+# section).
 
 # %% [markdown]
 # ## Which computation gives Figures 6 and 7 (`results/forensics/`)
@@ -337,8 +346,8 @@ if forensic is not None:  # the paper's criteria from the forensic job's configu
 # (`p4_graded`: the corners where a traction edge meets a free edge limit the uniform
 # grids' order), and Chebyshev collocation (`spectral`, the default). Collocation reaches
 # errors about a thousand times smaller than second-order differences at the same cost (the
-# table below; the errata, "Chebyshev collocation, the default", give the measurements);
-# law (8), singular where u = 0, gains from none of them and keeps second order.
+# figure below; the design decisions, "Chebyshev collocation", give the measurements that
+# chose it); law (8), singular where $u = 0$, gains from none of them and keeps second order.
 
 # %% tags=["hide-input"]
 wp = RESULTS / "work_precision" / "membrane.csv"  # a `snakemake --cores 2 benchmarks` run's
@@ -364,14 +373,15 @@ else:
 # ## Stability stress suite (`results/stress/membrane.csv`)
 #
 # Every scene parameter swept alone to its extremes from the baseline (the values are those
-# of `stress.membrane` in the configuration: τ_max from just above τ₀, ϱ from zero to a
-# hundred times the paper's, V past the speed where f³ vanishes at the hanging end, E over
-# six decades, ν over its admissible range, the capstan limit ϱ = V = 0, grid sequences from
-# the coarsest allowed to four times the paper's nodes), on three paths: the belt equation
-# at c = 0, the 2-D solver at c = 0 and at c = 1/40; and c over saddles and barrels up to
-# the degenerate c → 1 on the 2-D solver. Each scene
-# ends in a result that passed its checks (the 2-D ν_F at c = 0 within its error of the belt
-# equation, the capstan value at ϱ = 0, ν_F increasing with τ_max) or a named error saying
+# of `stress.membrane` in the configuration: $\tau_{\max}$ from just above $\tau_0$, $\varrho$
+# from zero to a hundred times the paper's, $V$ past the speed where $f^3$ vanishes at the
+# hanging end, $E$ over six decades, $\nu$ over its admissible range, the capstan limit
+# $\varrho = V = 0$, grid sequences from the coarsest allowed to four times the paper's
+# nodes), on three paths: the belt equation at $c = 0$, the 2-D solver at $c = 0$ and at
+# $c = 1/40$; and $c$ over saddles and barrels up to the degenerate $c \to 1$ on the 2-D
+# solver. Each scene ends in a result that passed its checks (the 2-D $\nu_F$ at $c = 0$
+# within its error of the belt equation, the capstan value at $\varrho = 0$, $\nu_F$
+# increasing with $\tau_{\max}$) or a named error saying
 # what was reached (`model/membrane/stress.py`). Shown when present.
 
 # %%
@@ -383,15 +393,17 @@ if stress is not None:
         print(f"{row.sweep} = {row.value} on {row.path}: {row.outcome}: {row.message[:160]}")
 
 # %% [markdown]
-# ## A correction chart for experimenters: ν_F / μ_capstan (`results/chart/`)
+# ## A correction chart for experimenters: $\nu_F/\mu_{\text{capstan}}$ (`results/chart/`)
 #
-# The capstan equation (1) turns a measured tension ratio R = τ_max/τ₀ over an arc of contact
-# θ into μ_capstan = ln(R)/θ. The chart (`model/membrane/chart.py`, `snakemake --cores 2
-# chart`) gives the membrane model's ν_F over that μ on a grid of R, of the weight parameter
-# β = ϱ g r₀/τ₀ and of the curvature c, for each arc of `chart.arcs_deg` (the paper's π/2 and
-# the arm phantom's 127π/360 of Table 1): the scene τ₀ = r₀ = 1, τ_max = R, ϱ = β/g, with E, ν,
-# V and l of the baseline. At c = 0 the belt equation answers exactly (at β = 0 it is the
-# capstan equation: the correction is 1); elsewhere the 2-D solver with its Richardson error.
+# The capstan equation (1) turns a measured tension ratio $R = \tau_{\max}/\tau_0$ over an arc
+# of contact $\theta$ into $\mu_{\text{capstan}} = \ln(R)/\theta$. The chart
+# (`model/membrane/chart.py`, `snakemake --cores 2 chart`) gives the membrane model's
+# $\nu_F$ over that $\mu$ on a grid of $R$, of the weight parameter
+# $\beta = \varrho g r_0/\tau_0$ and of the curvature $c$, for each arc of `chart.arcs_deg`
+# (the paper's $\pi/2$ and the arm phantom's $127\pi/360$ of Table 1): the scene
+# $\tau_0 = r_0 = 1$, $\tau_{\max} = R$, $\varrho = \beta/g$, with $E$, $\nu$, $V$ and $l$ of
+# the baseline. At $c = 0$ the belt equation answers exactly (at $\beta = 0$ it is the
+# capstan equation: the correction is 1); elsewhere the 2-D solver with its error estimate.
 # Each node that the model refuses (the weight alone carrying the tension, a grid sequence
 # that does not converge) is a row naming the error. Between the nodes
 # `model.membrane.chart.interpolate` answers in milliseconds, with a stated error: the
@@ -401,9 +413,9 @@ if stress is not None:
 # correction is off by at most {glue:text}`chart_max_abs_error` (relative
 # {glue:text}`chart_max_relative_error`, median {glue:text}`chart_median_relative_error`),
 # and the stated error of ν_F is {glue:text}`chart_stated_error` at most over the arcs.
-# Over the chart the correction falls to {glue:text}`chart_min_correction` (the smallest R,
-# the largest β: the weight carries part of the tension), while curvature moves it from the
-# cylinder's by at most {glue:text}`chart_curvature_shift`.
+# Over the chart the correction falls to {glue:text}`chart_min_correction` (the smallest $R$,
+# the largest $\beta$: the weight carries part of the tension), while curvature moves it from
+# the cylinder's by at most {glue:text}`chart_curvature_shift`.
 
 # %% tags=["hide-input"]
 error_table = RESULTS / "chart" / "interpolation_error.csv"
@@ -438,7 +450,7 @@ else:
 
 # %% [markdown]
 # ```{glue:figure} chart
-# **Correction chart.** ν_F / μ_capstan against the tension ratio R, one curve per weight
-# parameter β (interpolated, the band its stated error; the nodes as points), one panel per
-# curvature c and arc of contact θ.
+# **Correction chart.** $\nu_F/\mu_{\text{capstan}}$ against the tension ratio $R$, one curve
+# per weight parameter $\beta$ (interpolated, the band its stated error; the nodes as points),
+# one panel per curvature $c$ and arc of contact $\theta$.
 # ```

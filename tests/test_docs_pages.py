@@ -1,0 +1,114 @@
+"""The site's pages written from data (docs/performance.py, docs/decisions.py) and the errata's
+folder of entries waiting to be placed (paper/errata.d/): each builds from what exists and
+says what is missing, so a fresh clone builds the site too."""
+
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+import docs.build
+import docs.performance as performance
+from docs.decisions import FIELDS, decisions, decisions_page
+
+ROOT = Path(__file__).parents[1]
+
+
+@pytest.fixture
+def empty_root(tmp_path, monkeypatch):
+    """A repository root without committed benchmark data (benchmarks/fresh_clone.py kept:
+    the page reads its aims)."""
+    (tmp_path / "benchmarks").mkdir()
+    (tmp_path / "benchmarks" / "fresh_clone.py").write_text(
+        (ROOT / "benchmarks" / "fresh_clone.py").read_text())
+    (tmp_path / "benchmarks" / "arguments.py").write_text(
+        (ROOT / "benchmarks" / "arguments.py").read_text())
+    monkeypatch.setattr(performance, "ROOT", tmp_path)
+    return tmp_path
+
+
+def test_performance_page_builds_from_nothing_and_says_so(empty_root, tmp_path):
+    page = performance.page(tmp_path / "results", tmp_path / "logs", tmp_path / "site")
+    assert "No work–precision table for the membrane" in page
+    assert "No work–precision table for the foundation" in page
+    assert "No job times" in page
+    assert "No history" in page
+    assert "`benchmarks/results/skips.csv` does not exist" in page
+    assert "No stress tables" in page
+    assert "![" not in page
+
+
+def test_performance_page_draws_what_exists(empty_root, tmp_path):
+    logs = tmp_path / "logs" / "benchmarks"
+    for rule, seconds in (("foundation_grid_study", 184.0), ("figure", 3.5), ("docs", 20.0)):
+        (logs / rule).mkdir(parents=True)
+        pd.DataFrame({"s": [seconds], "h:m:s": ["0:00:01"], "max_rss": [500.0]}).to_csv(
+            logs / rule / f"{rule}.tsv", sep="\t", index=False)
+    history = empty_root / "benchmarks" / "history"
+    history.mkdir()
+    (history / "fresh_clone.csv").write_text(
+        (ROOT / "benchmarks" / "history" / "fresh_clone.csv").read_text())
+    stress = tmp_path / "results" / "stress"
+    stress.mkdir(parents=True)
+    (stress / "membrane.csv").write_text(
+        (ROOT / "tests" / "reference" / "stress" / "membrane.csv").read_text())
+    site = tmp_path / "site"
+    site.mkdir()
+    page = performance.page(tmp_path / "results", tmp_path / "logs", site)
+    assert "3 jobs whose wall times sum to 208 s" in page
+    assert page.index("| foundation_grid_study |") < page.index("| docs |")
+    assert "![the longest jobs](performance/jobs.png)" in page
+    assert (site / "performance" / "jobs.png").stat().st_size > 1000
+    assert (site / "performance" / "fresh_clone.png").stat().st_size > 1000
+    assert "| tau_max |" in page  # the stress outcomes, one row per sweep
+    assert "No `results/stress/foundation.csv`." in page
+
+
+def test_every_committed_history_row_has_the_contract_columns():
+    history = pd.read_csv(ROOT / "benchmarks" / "history" / "fresh_clone.csv")
+    assert list(history.columns)[:7] == ["date", "commit", "machine", "blas_kernel",
+                                         "reproduce_s", "test_s", "tier_s"]  # fmt: skip
+    assert history[["reproduce_s", "test_s", "tier_s"]].gt(0).all().all()
+
+
+def test_design_decisions_are_complete_entries():
+    entries = decisions()
+    assert len({e["key"] for e in entries}) == len(entries) >= 10
+    assert any(not e["adopted"] for e in entries), "the measured, not adopted, are there"
+    page = decisions_page()
+    for entry in entries:
+        assert set(FIELDS) <= set(entry)
+        assert f"(decision-{entry['key']})=" in page
+
+
+def test_a_decision_without_its_why_is_refused(tmp_path):
+    (tmp_path / "d.yaml").write_text("- {key: x, title: X, section: '2.3', adopted: true, "
+                                     "tried: t, measured: []}\n")  # fmt: skip
+    with pytest.raises(ValueError, match="why"):
+        decisions(tmp_path / "d.yaml")
+
+
+def test_errata_entries_waiting_in_errata_d_are_folded_into_the_page(tmp_path, monkeypatch):
+    folder = tmp_path / "errata.d"
+    folder.mkdir()
+    (folder / "b.md").write_text("### B\n\n- **Printed:** b.\n")
+    (folder / "a.md").write_text("### A\n\n- **Printed:** a.\n")
+    monkeypatch.setattr(docs.build, "ERRATA_D", folder)
+    text = docs.build.errata()
+    assert text.startswith((ROOT / "paper" / "errata.md").read_text())
+    assert text.index("### A") < text.index("### B")
+    monkeypatch.setattr(docs.build, "ERRATA_D", tmp_path / "none")
+    assert docs.build.errata() == (ROOT / "paper" / "errata.md").read_text()
+
+
+def test_errata_entries_have_the_four_parts():
+    """Every entry of paper/errata.md (a ### heading with bullets) gives the printed form,
+    the derived or reproduced one, the test that holds it and the effect."""
+    text = (ROOT / "paper" / "errata.md").read_text()
+    for entry in text.split("\n### ")[1:]:
+        title, body = entry.split("\n", 1)
+        if title.startswith("Readings of"):
+            continue  # readings of the printed text that change nothing: no effect to state
+        for part in ("**Printed:**", "**Held by:**", "**Effect:**"):
+            assert part in body, f"errata entry {title!r} lacks {part}"
+        assert "**Derived" in body or "**Reproduced" in body, title
