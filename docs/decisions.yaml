@@ -471,3 +471,25 @@
       when: 2026-12-22
   why: >-
     A point whose error is zero by construction measures nothing.
+
+- key: chart_level
+  title: "The correction chart's coarse level as the default"
+  section: "2.3"
+  adopted: true
+  tried: >-
+    The chart on its coarse level (`chart.level: coarse`) and on the full level, which has
+    four times the nodes in four times the chunks.
+  measured:
+    - measure: "snakemake --cores 2 chart, both arcs"
+      result: "coarse: 31 s, stated error 2.3e-3 (90°) and 3.5e-3 (63.5°)"
+      against: "full: 124 s (second-order nodes)"
+      how: one run each
+      when: 2026-12-21
+    - measure: the holdouts' largest difference in ν_F
+      result: "full: 9e-5"
+      against: "coarse: 1.8e-3 (second-order nodes, solve error ≤ 5.9e-4)"
+      how: the chart's interpolation_error.csv
+      when: 2026-12-22
+  why: >-
+    The coarse chart's stated error is well below the scatter of a tensometer's repeats, in a
+    quarter of the time; the full level is one setting away for a reader who needs it.

@@ -224,8 +224,13 @@ def stress_section(results: Path) -> list[str]:
         summary = pd.concat([values.rename("values"), counts.sum(axis=1).rename("scenes"),
                              counts], axis=1).reset_index()  # fmt: skip
         lines += [f"**{model.capitalize()}**", "", markdown_table(summary), ""]
-    return lines + ["The messages of the error rows say what each reached "
-                    "(column `message`).", ""]  # fmt: skip
+        errors = table[table["outcome"] != "result"]
+        if len(errors):
+            shown = errors[[c for c in ("sweep", "path", "value", "outcome", "message")
+                            if c in errors]]  # fmt: skip
+            shown = shown.assign(message=shown["message"].str.slice(0, 180))
+            lines += [f"What the {model}'s errors reached:", "", markdown_table(shown), ""]
+    return lines
 
 
 def page(results: Path, logs: Path, folder: Path) -> str:

@@ -11,6 +11,7 @@ import json
 import re
 import shutil
 import subprocess
+import sys
 from html.parser import HTMLParser
 from pathlib import Path
 
@@ -30,6 +31,7 @@ VERDICTS = re.compile(r"^(reproduced( \(not by [\w, ]+\))?|not reproduced|"
                       r"reproduced by .+; not by .+|misprint in the paper|"
                       r"not assessed)$")  # fmt: skip
 NOTEBOOK_PAGES = sorted(p.stem for p in (ROOT / "paper").glob("[0-9][0-9]_*.py"))
+SITE_PAGES = ["running", "outputs", "testing", "performance", "design"]
 
 needs_graphviz = pytest.mark.skipif(
     shutil.which("dot") is None,
@@ -105,7 +107,7 @@ def test_front_page_has_one_row_per_claim_with_a_verdict(site, workdir):
 @pytest.mark.slow
 @needs_graphviz
 def test_every_page_is_there_and_its_links_resolve(site):
-    pages = ["index", *NOTEBOOK_PAGES, "errata", "workflow"]
+    pages = ["index", *NOTEBOOK_PAGES, "errata", "workflow", *SITE_PAGES]
     for name in pages:
         assert (site / f"{name}.html").is_file(), name
     for name in pages:
@@ -183,6 +185,35 @@ def test_a_changed_value_reaches_the_pages(workdir, tmp_path):
 
 @pytest.mark.slow
 @needs_graphviz
+def test_reader_copy_of_a_notebook_shows_figures_and_values(workdir, site):
+    """results/notebooks/NN.ipynb, exported by `jupyter nbconvert --to html`, shows its figures
+    as images and the site's values where the markdown names them."""
+    target = "results/notebooks/01_capstan_experiment.ipynb"
+    snakemake(workdir, target, "--configfile", "small.yaml")
+    done = subprocess.run([sys.executable, "-m", "jupyter", "nbconvert", "--to", "html",
+                           "--stdout", str(workdir / target)], capture_output=True, text=True,
+                          check=True)  # fmt: skip
+    page = html.unescape(done.stdout)
+    assert page.count("data:image/png;base64,") >= 2  # Figure 3, Table 1 with the weight
+    assert "{{" not in page and "{glue:" not in page and "{printed}" not in page
+    mean = Results(workdir / "results").table("table1").iloc[0]["mean_g"]
+    assert f"{mean:g}" in page
+
+
+@pytest.mark.slow
+@needs_graphviz
+def test_errata_and_generated_pages_show_their_numbers(site):
+    """The errata's effects, the performance and design pages: built, their substitutions and
+    math resolved (the browser test renders the math)."""
+    errata = "".join(Page(site / "errata.html").text)
+    assert errata.count("Effect:") >= 10
+    assert "Design decisions" in (site / "design.html").read_text()
+    performance = (site / "performance.html").read_text()
+    assert "Job times of the last run" in performance
+
+
+@pytest.mark.slow
+@needs_graphviz
 def test_report_groups_every_figure_and_table_by_section(workdir, tmp_path):
     """``snakemake --report``: every figure and table of the workflow, with its caption, under
     its paper section (the small workflow ran rule all: the report needs every file it
@@ -200,7 +231,8 @@ def test_report_groups_every_figure_and_table_by_section(workdir, tmp_path):
 @pytest.mark.slow
 @needs_graphviz
 @needs_chromium
-@pytest.mark.parametrize("page", ["index", "01_capstan_experiment", "05_foundation_results"])
+@pytest.mark.parametrize("page", ["index", "01_capstan_experiment", "05_foundation_results",
+                                  "errata", "performance"])
 def test_page_in_chromium(site, page, tmp_path):
     """No request leaves file:// or localhost, every math element is rendered by MathJax and
     no raw TeX shows, every image loads; the front page's screenshot goes to
@@ -215,7 +247,7 @@ def test_page_in_chromium(site, page, tmp_path):
     assert report.requests, "no request recorded: the network log is not working"
     assert not report.problems(), report.problems()
     assert report.math_elements > 0
-    if page != "index":
+    if page not in ("index", "errata"):
         assert report.images, "the page shows no figure"
     if page == "index":
         assert (site / "screenshots" / "index.png").stat().st_size > 10_000
