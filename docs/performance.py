@@ -193,13 +193,15 @@ def skips_section() -> list[str]:
         with_s=table["with_s"].map(lambda v: "—" if pd.isna(v) else f"{v:.3g}"),
         saving=table["saving"].map(lambda v: f"{v:.3g}×"),
     ).rename(columns={"naive_s": "naive (s)", "with_s": "with it (s)"})
-    keep = [c for c in shown.columns if c not in ("machine", "blas_kernel", "date", "commit")]
+    where = [c for c in ("machine", "blas_kernel", "date", "commit", "recorded") if c in table]
+    recorded = ", ".join(str(table.iloc[0][c]) for c in where) or "machine not recorded"
     return lines + [
         "Work a scene does not need, skipped or reused, each timed against the work it avoids "
         "on the configured scenes (`benchmarks/skips.py`: single-threaded medians, the two "
         "sides of a row back to back; a row without times is counted, not timed). A shortcut "
         "that was measured and not adopted is in the design decisions.", "",
-        markdown_table(shown[keep]), ""]  # fmt: skip
+        markdown_table(shown.drop(columns=where)), "",
+        f"*`benchmarks/results/skips.csv`: {recorded}.*", ""]  # fmt: skip
 
 
 def stress_section(results: Path) -> list[str]:
