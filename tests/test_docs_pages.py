@@ -112,3 +112,39 @@ def test_errata_entries_have_the_four_parts():
         for part in ("**Printed:**", "**Held by:**", "**Effect:**"):
             assert part in body, f"errata entry {title!r} lacks {part}"
         assert "**Derived" in body or "**Reproduced" in body, title
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["{dir}/none.ipynb", "--out", "{dir}/o.ipynb"], "NOTEBOOK = "),
+    (["{plain}", "--out", "{dir}/o.ipynb"], "NOTEBOOK = "),
+    (["{notebook}", "--results", "{dir}/none", "--out", "{dir}/o.ipynb"], "--results = "),
+    (["{notebook}", "--results", "{dir}", "--config", "{plain}", "--out", "{dir}/o.ipynb"],
+     "--config = "),
+    (["{notebook}", "--results", "{dir}", "--config", "{json}", "--out", "{plain}/o.ipynb"],
+     "--out = "),
+])  # fmt: skip
+def test_reader_copy_refuses_bad_input_in_one_line(argv, words, tmp_path, capsys):
+    from docs.reader_copy import main
+
+    (tmp_path / "plain").write_text("x\n")
+    (tmp_path / "n.ipynb").write_text("{}")
+    (tmp_path / "c.json").write_text("{}")
+    names = {"dir": tmp_path, "plain": tmp_path / "plain", "notebook": tmp_path / "n.ipynb",
+             "json": tmp_path / "c.json"}
+    with pytest.raises(SystemExit) as exit_:
+        main([a.format(**names) for a in argv])
+    assert exit_.value.code == 2
+    lines = capsys.readouterr().err.splitlines()
+    assert len(lines) == 1 and words in lines[0], lines
+    assert not (tmp_path / "o.ipynb").exists()
+
+
+def test_readme_tool_refuses_a_readme_without_its_markers(tmp_path, capsys):
+    from docs.readme import main
+
+    (tmp_path / "README.md").write_text("# a readme\n")
+    with pytest.raises(SystemExit) as exit_:
+        main(["--readme", str(tmp_path / "README.md")])
+    assert exit_.value.code == 2
+    assert "no <!-- verdicts -->" in capsys.readouterr().err
+    assert (tmp_path / "README.md").read_text() == "# a readme\n"

@@ -21,7 +21,7 @@ pytestmark = pytest.mark.slow
 TARGETS = [
     "results/table1.csv",
     "results/figure3.png",
-    "results/notebooks/01_capstan_experiment.ipynb",
+    "results/notebooks/executed/01_capstan_experiment.ipynb",
 ]
 SECTION_2_1_RULES = {"job_config", "experiment_data", "figures_2_1", "notebook"}
 
