@@ -105,8 +105,8 @@ scene = Scene(**config["membrane"]["scene"])
 #
 # For $c = 0$ a strip on the cylinder obeys
 #
-# $$\frac{dT}{d\theta} = \nu_F\,(T + \varrho g r_0\cos\theta - \varrho V^2)
-#   - \varrho g r_0\sin\theta, \qquad T(-\pi/2) = \tau_0,\quad T(0) = \tau_{\max}$$
+# $$\frac{dT}{d\theta} = \nu_F\,(T + \varrho g r_0\cos\theta - \varrho V^2) -
+#   \varrho g r_0\sin\theta, \qquad T(-\pi/2) = \tau_0,\quad T(0) = \tau_{\max}$$
 #
 # (`derivations/belt.py`, from the balance of an element).
 

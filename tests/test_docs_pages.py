@@ -2,8 +2,10 @@
 folder of entries waiting to be placed (paper/errata.d/): each builds from what exists and
 says what is missing, so a fresh clone builds the site too."""
 
+import re
 from pathlib import Path
 
+import jupytext
 import pandas as pd
 import pytest
 
@@ -148,3 +150,30 @@ def test_readme_tool_refuses_a_readme_without_its_markers(tmp_path, capsys):
     assert exit_.value.code == 2
     assert "no <!-- verdicts -->" in capsys.readouterr().err
     assert (tmp_path / "README.md").read_text() == "# a readme\n"
+
+
+def display_math_lines(markdown: str) -> list[str]:
+    """The lines inside $$ … $$ that Markdown would read as a list item (``+ x``, ``- x``,
+    ``* x`` at the start of a line), where the $$ continues a paragraph (in a list item, after
+    text) rather than opening a math block after a blank line: there the marker interrupts the
+    paragraph and splits the equation."""
+    bad, inside, block, previous = [], False, False, ""
+    for line in markdown.splitlines():
+        if inside and not block and re.match(r"^\s*[-+*]\s", line):
+            bad.append(line.strip())
+        if line.count("$$") % 2 == 1:
+            inside = not inside
+            block = inside and not previous.strip()
+        previous = line
+    return bad
+
+
+def test_display_math_is_not_split_into_list_items():
+    assert display_math_lines("- text\n  $$a\n  - b$$\n- item") == ["- b$$"]
+    assert display_math_lines("text\n\n$$a\n  - b$$\n") == []
+    sources = [ROOT / "paper" / "errata.md", *sorted((ROOT / "docs" / "pages").glob("*.md"))]
+    texts = [p.read_text() for p in sources]
+    texts += [c.source for p in sorted((ROOT / "paper").glob("[0-9][0-9]_*.py"))
+              for c in jupytext.read(p).cells if c.cell_type == "markdown"]  # fmt: skip
+    bad = [line for text in texts for line in display_math_lines(text)]
+    assert not bad, f"display math lines read as list items: {bad}"
