@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pandas as pd
 
+from docs.claims import extension_c
 from docs.values import Results, number, parameter, span, with_error
 
 SCAN_KEYS = ("tau_max", "rho", "c", "parameter", "value")
@@ -151,6 +152,13 @@ def membrane_claims(results: Results) -> dict[str, str]:
         if len(at0):
             changes += list(part.loc[part["c"] < 0, "nu_F"] - at0.iloc[0])
     subs["figure7_saddles"] = span(changes, signed) if changes else NOT_RUN
+    extension = sorted(((extension_c(name), row) for name, row in results.values().items()
+                        if name.startswith("extension_")), key=lambda item: -item[0])
+    subs["extension_scan"] = ", ".join(
+        f"{with_error(row['value'], row['error'])} at $c = {fraction(c)}$" for c, row in extension)
+    subs["extension_tau_max"] = ", ".join(sorted({
+        name.split("_tau")[1].split("_c")[0] for name in results.values()
+        if name.startswith("extension_")})) or NOT_RUN  # fmt: skip
     return subs
 
 
