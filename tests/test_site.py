@@ -246,7 +246,8 @@ def test_page_in_chromium(site, page, tmp_path):
         driver.quit()
     assert report.requests, "no request recorded: the network log is not working"
     assert not report.problems(), report.problems()
-    assert report.math_elements > 0
+    if page != "performance":  # tables and charts only
+        assert report.math_elements > 0
     if page not in ("index", "errata"):
         assert report.images, "the page shows no figure"
     if page == "index":
