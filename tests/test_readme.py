@@ -64,9 +64,9 @@ def test_one_cluster_section_and_it_is_true():
     assert (ROOT / "profiles" / "fake-cluster").is_dir() and "profiles/fake-cluster" in README
 
 
-def test_places_left_for_the_python_example_and_the_guarantees():
-    assert "<!-- use it from Python" in README
-    assert re.search(r"^## Bad input$", README, re.M)
+def test_places_for_the_python_example_and_the_guarantees():
+    assert "<!-- example: use it from Python -->" in README  # tests/test_api.py holds the block
+    assert "<!-- bad input" in README and re.search(r"^## Bad input$", README, re.M)
 
 
 def test_links_resolve():
