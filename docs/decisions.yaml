@@ -493,3 +493,46 @@
   why: >-
     The coarse chart's stated error is well below the scatter of a tensometer's repeats, in a
     quarter of the time; the full level is one setting away for a reader who needs it.
+
+- key: superlu_mode_solves
+  title: "SuperLU for the foundation's mode solves"
+  section: "3.3"
+  adopted: true
+  tried: >-
+    The per-mode sparse solves of the foundation's responses (`model.foundation.mode_responses`:
+    per θ-mode one real system on the (x, r) grid, folded to x ≤ 0 and truncated in r for the
+    high modes, with the load columns of the x-symmetric sources) by the multifrontal solvers
+    PARDISO (through pypardiso, with its analysis once per sparsity pattern, and as pypardiso
+    calls it) and MUMPS (Debian's sequential library through pymumps), against SciPy's SuperLU
+    in the solver's own fill-reducing order with diagonal pivots. The systems were recorded
+    from `TruncatedModeSolver.solve` at Ē = 1, each solver factoring every one and solving
+    for all its columns; the table, with the machine and BLAS kernels of every row, is
+    `benchmarks/results/mode_solvers.csv`.
+  measured:
+    - measure: "PARDISO, its analysis once per sparsity pattern"
+      result: "8.9× SuperLU's time on the figure grid, 4.7× on the grid study's finest θ-grid, 3.1× on its finest x-grid"
+      against: SuperLU in the same run
+      how: "benchmarks/mode_solvers.py, OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1, three runs in turn, medians, the machine shared"
+      when: 2026-12-25
+    - measure: "PARDISO as pypardiso calls it (analysis and factorization of every matrix)"
+      result: "53× SuperLU's time on the figure grid"
+      against: SuperLU in the same run
+      how: one run
+      when: 2026-12-25
+    - measure: "MUMPS 5.5"
+      result: "2.0×, 1.3× and 1.8× SuperLU's time on the same three grids"
+      against: SuperLU in the same run
+      how: the same runs
+      when: 2026-12-25
+    - measure: the solutions
+      result: "every one within 4e-10 of SuperLU's, relative to its size"
+      against: "SuperLU's own, equal to the untruncated solve to round-off (tests/test_foundation_solver.py)"
+      how: the same runs
+      when: 2026-12-25
+  why: >-
+    These are small two-dimensional systems: SuperLU factors one in tens of milliseconds in an
+    order chosen once per truncation depth, and the multifrontal solvers' per-call costs
+    (analysis, memory, MKL's threading layer) exceed what their factorization saves at this
+    size. No multifrontal solver is a dependency and there is no switch to select one. To be
+    revisited if the mode matrices grow by an order of magnitude (a 3-D foundation without
+    the θ-modes, or much finer (x, r) grids), where multifrontal factorization pays.

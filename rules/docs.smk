@@ -37,11 +37,12 @@ FRONT_PAGE_READS = [
     "results/forensics/foundation_summary.csv",  # the robustness of Section 3.3's trends
 ]
 # what the errata's and the performance page's numbers are read from, besides the front page's
+# (the performance page also draws results/work_precision/ where a `snakemake benchmarks` run
+# left it: benchmark data, outside the default run, so not an input)
 ERRATA_READS = [
     *[f"results/forensics/{n}.csv" for n in ("membrane", "membrane_summary", "foundation",
                                               "foundation_summary")],
     *[f"results/stress/{n}.csv" for n in ("membrane", "foundation")],
-    *[f"results/work_precision/{s}.csv" for s in WORK_PRECISION],
 ]
 SITE_READS = sorted(set(FRONT_PAGE_READS + ERRATA_READS))
 FIGURES_PNG = [f"results/{n}.png" for n in ("figure3", "table1_extended", *MEMBRANE_FIGURES,
@@ -57,7 +58,7 @@ SITE_PAGES = {
     "api": [],
     "design": [],
     "performance": [*(f"results/stress/{n}.csv" for n in ("membrane", "foundation")),
-                    *(f"results/work_precision/{s}.csv" for s in WORK_PRECISION)],
+                    *sorted(glob.glob("benchmarks/results/work_precision/*.csv"))],
     **{
         name: [*(p for p in NOTEBOOK_INPUTS.get(name, []) if p.startswith("results/")),
                f"results/notebooks/executed/{name}.ipynb"]
