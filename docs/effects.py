@@ -185,7 +185,7 @@ READINGS = {"omega": "sums over ω̄ (the figures)", "whole_surface": "over all 
 CLOSURES = {"derived_balance": "the derived balance", "eq10_sqrt2": "(10) with its √2",
             "own_compatibility": "its own compatibility"}  # fmt: skip
 MEASURE_NAMES = {"total_displacement": "displacement", "total_shear": "shear",
-                 "total_stress": "stress"}  # fmt: skip
+                 "total_normal": "normal stress", "total_stress": "stress"}  # fmt: skip
 
 
 def mark(flag) -> str:
@@ -234,6 +234,10 @@ def forensics_foundation(results: Results) -> dict[str, str]:
     Figure 9's scan; ``limiting_printed_change``: the largest relative change of a grid sum
     with the printed limiting rows."""
     summary = results.table("forensics/foundation_summary")
+    # the paper's measures (the grid sums) under each reading and on the uniform grids; the
+    # grid study's grids are the robustness rows (paper/errata.md, Figure 10's entry)
+    kinds = summary["grid_kind"] if "grid_kind" in summary else pd.Series("", summary.index)
+    summary = summary[summary["measure"].str.startswith("total_") & (kinds != "grid study")]
     rows = [[READINGS.get(r["reading"], r["reading"].replace("_", " ").replace("x", " × ")),
              r["grid"].replace("x", "×"),
              MEASURE_NAMES.get(r["measure"], r["measure"]),

@@ -39,7 +39,8 @@ HEADLINES = {
     "conclusion_ii": "(ii) a stiffer body, more shear (Figure 8)",
     "conclusion_iii": "(iii) a thicker body, more displacement (Figure 9)",
     "conclusion_iv": "(iv) a thicker body, more shear (Figure 9)",
-    "figure10": "a thicker body, higher stresses (Figure 10)",
+    "figure10_shear": "a thicker body, higher shear stresses (Figure 10)",
+    "normal_stresses": "a thicker body, higher normal stresses (Figure 10)",
 }
 
 

@@ -387,7 +387,7 @@ else:
 # is that of its change from the thinnest to the thickest foundation; a trend is *robust*
 # when its sign is the same on every grid.
 
-# %%
+# %% tags=["hide-input"]
 if forensic.is_file():
     grids = summary[summary["grid_kind"] != "reading"]
     signs = grids.pivot_table(index="measure", columns="reading", values="change",
