@@ -25,7 +25,8 @@ def entries(text: str) -> list:
             if not (isinstance(script, str) and script.isidentifier() and isinstance(data, str)
                     and outputs and all(isinstance(o, str) for o in outputs)
                     and (config is None or isinstance(config, str))
-                    and all(isinstance(k, str) and isinstance(p, str) for k, p in tables)):  # fmt: skip
+                    and all(isinstance(k, str) and isinstance(p, str)
+                            for k, p in tables)):  # fmt: skip
                 raise ValueError
     except (ValueError, TypeError):
         print("error: DRAWINGS: expected a JSON list of [script, data, [outputs], "
