@@ -16,15 +16,23 @@ import json
 import shlex
 import signal
 
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from model.core.config import check_finite
+from model.core.config import workflow_config
+from model.core.errors import ParameterError
 
-configfile: "config/config.yaml"
-
-
+# The configuration is read as `python -m model run --config FILE` reads it
+# (model.core.config.workflow_config): the one --configfile, else config/config.yaml, whole and
+# alone (never merged into the other), --config KEY=VALUE entries set on top.
+try:
+    read_config = workflow_config(workflow.config_settings.configfiles,
+                                  workflow.config_settings.config, "config/config.yaml")
+except ParameterError as err:  # Snakemake's one-line error, without the traceback
+    raise WorkflowError(str(err)) from None
+config.clear()
+config.update(read_config)
 validate(config, "config/schema.yaml")
-check_finite(config)
 
 
 report: "rules/report/workflow.rst"
@@ -56,6 +64,9 @@ include: "rules/notebooks.smk"
 include: "rules/docs.smk"
 
 
+refresh_job_configs(JOB_CONFIGS, config)
+
+
 rule all:
     input:
         PAPER_OUTPUTS,
@@ -71,7 +82,7 @@ rule job_config:
     output:
         "results/config/{job}.json",
     params:
-        cfg=lambda w: json.dumps(JOB_CONFIGS[w.job], indent=1, sort_keys=True),
+        cfg=lambda w: job_config_text(JOB_CONFIGS[w.job]),
     wildcard_constraints:
         job="|".join(sorted(JOB_CONFIGS)),
     log:

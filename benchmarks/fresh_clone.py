@@ -37,6 +37,7 @@ import arguments  # benchmarks/arguments.py (this directory is on sys.path)
 import pandas as pd
 
 from model.core.command_line import Parser
+from model.core.files import write_csv
 
 ROOT = Path(__file__).resolve().parents[1]
 FIGURES = [f"results/figure{n}.png" for n in range(3, 11)]
@@ -268,14 +269,13 @@ def main(argv=None) -> int:
     if not args.keep:
         shutil.rmtree(parent, ignore_errors=True)
     if args.out:
-        pd.DataFrame([{"clone": label, **r} for label, part in rows.items() for r in part]
-                     ).to_csv(args.out, index=False)  # fmt: skip
+        write_csv(pd.DataFrame([{"clone": label, **r} for label, part in rows.items()
+                                for r in part]), args.out)  # fmt: skip
     if args.history:
         new = pd.DataFrame([history_row(shas[label], part) for label, part in rows.items()],
                            columns=HISTORY)  # fmt: skip
         old = pd.read_csv(args.history) if args.history.is_file() else None
-        args.history.parent.mkdir(parents=True, exist_ok=True)
-        (new if old is None else pd.concat([old, new])).to_csv(args.history, index=False)
+        write_csv(new if old is None else pd.concat([old, new]), args.history)
     return 0
 
 

@@ -28,6 +28,7 @@ import yaml
 
 from model.core import blas
 from model.core.command_line import Parser
+from model.core.files import write_csv
 
 ROOT = Path(__file__).resolve().parents[1]
 PRODUCTS = ("figure4", "figure5", "figure6", "figure7", "values", "sensitivity")
@@ -105,7 +106,7 @@ def main(argv=None) -> int:
     configured = statistics.median(table.loc[table.scheme == "configured", "seconds"])
     print(f"configured / baseline = {configured / base:.2f}")
     if args.out:
-        table.to_csv(args.out, index=False)
+        write_csv(table, args.out)
     return 0
 
 

@@ -29,6 +29,7 @@ import pandas as pd
 from model.core import blas
 from model.core.command_line import Parser
 from model.core.errors import ParameterError
+from model.core.files import write_csv
 from model.core.theta_grid import theta_grid
 from model.foundation.contact_grid import SHELL_LAYERS, ContactGrid
 from model.foundation.mode_responses import TruncatedModeSolver
@@ -118,7 +119,7 @@ def main(argv=None) -> int:
     table = pd.DataFrame(table)
     print(table.to_string(index=False))
     if args.out:
-        table.to_csv(args.out, index=False)
+        write_csv(table, args.out)
     return 0
 
 

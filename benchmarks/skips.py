@@ -19,6 +19,7 @@ import pandas as pd
 
 from model.core import blas
 from model.core.command_line import Parser
+from model.core.files import write_csv
 from model.foundation.contact import ContactSolver
 from model.foundation.forensics import surface_displacement
 from model.foundation.mode_responses import TruncatedModeSolver
@@ -200,7 +201,7 @@ def main(argv=None) -> int:
                  "naive_s": float("nan"), "with_s": float("nan"), "saving": 2.0})  # fmt: skip
     table = pd.DataFrame(rows).assign(machine=blas.machine(), blas_kernel=blas.kernel())
     if out:
-        table.to_csv(out, index=False)
+        write_csv(table, out)
     print("| product | done naively | skips or reuses | naive (s) | with it (s) | saving |")
     print("|---|---|---|---|---|---|")
     for t in rows:

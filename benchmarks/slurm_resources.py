@@ -27,6 +27,7 @@ import pandas as pd
 import yaml
 
 from model.core.command_line import Parser
+from model.core.files import write_text
 
 RUNTIME_MARGIN = 3.0  # a cluster node may be slower than the machine measured, and shared
 MEMORY_MARGIN = 2.5  # Snakemake samples max_rss and misses short peaks: the grid study's
@@ -88,7 +89,7 @@ def main(argv: list[str] | None = None) -> int:
         resources, note = got
         lines.append(f"  {rule}: {{runtime: {resources['runtime']}, mem_mb: "
                      f"{resources['mem_mb']}}}  # {note}")  # fmt: skip
-    args.profile.write_text("\n".join(lines) + "\n")
+    write_text("\n".join(lines) + "\n", args.profile)
     return 0
 
 

@@ -16,7 +16,7 @@ from pathlib import Path
 from urllib.parse import urlparse
 
 from model.core.command_line import Parser
-from model.core.files import writable
+from model.core.files import writable, write_bytes
 
 # Chromium on a machine without a network: no background or component traffic, no sandbox
 # (root in a container), a fresh profile per run
@@ -146,8 +146,7 @@ def screenshot(driver, page: Path, path: Path, width: int = 1400) -> None:
     driver.execute_async_script(WAIT_FOR_MATHJAX)
     height = driver.execute_script("return document.documentElement.scrollHeight")
     driver.set_window_size(width, min(int(height) + 100, 6000))
-    path.parent.mkdir(parents=True, exist_ok=True)
-    driver.save_screenshot(str(path))
+    write_bytes(driver.get_screenshot_as_png(), path)  # atomically
 
 
 def main(argv: list[str] | None = None) -> int:

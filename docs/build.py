@@ -6,22 +6,29 @@
 
 Stages the pages in a scratch directory (docs/pages/*.md, the front page's claims table,
 paper/errata.md, the executed notebooks, the rule graph and the figures) and runs Sphinx on
-it with docs/conf.py; warnings are errors.
+it with docs/conf.py; warnings are errors. Every results table the pages read is checked
+first (`docs.values.Results`: the checked reader), every figure a whole PNG and every notebook
+valid, so bad results exit 2 naming the file before Sphinx starts. Sphinx builds into a
+temporary folder beside ``--out``, swapped in only when the build succeeds: a failed build
+leaves the previous site as it was.
 """
 
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 from docs.front_page import claims_table, tally_html
+from docs.prose import substitutions
 from docs.values import Results
 from model.core.command_line import Parser
 from model.core.errors import ParameterError
-from model.core.files import read_json_object, writable
+from model.core.files import read_json_object, replace_folder, writable
+from model.core.results import check_png
 
 ROOT = Path(__file__).resolve().parents[1]
 PAGES = ROOT / "docs" / "pages"
@@ -29,23 +36,43 @@ CLAIMS_MARKER = "<!-- claims table -->"
 TALLY_MARKER = "<!-- claims tally -->"
 
 
-def stage(src: Path, args) -> None:
-    """Write every page of the site into ``src``."""
+def check_notebook(path: Path) -> None:
+    """ParameterError naming ``path`` unless it is a valid notebook (nbformat)."""
+    import nbformat
+
+    try:
+        nbformat.validate(nbformat.read(path, as_version=4))
+    except Exception as err:  # nbformat raises JSON, validation and reader errors of its own
+        raise ParameterError(f"--notebooks: {path} is not a valid notebook "
+                             f"({type(err).__name__})") from None  # fmt: skip
+
+
+def stage(src: Path, args, config: dict) -> None:
+    """Write every page of the site into ``src``, once every input is checked: the results
+    the pages read (the claims and the prose's numbers), the notebooks and the figures."""
     results = Results(Path(args.results))
+    table = claims_table(results)
+    substitutions(results, config)  # what docs/conf.py will read: refused here, not in Sphinx
+    notebooks = sorted(Path(args.notebooks).glob("*.ipynb"))
+    figures = sorted(Path(args.results).glob("*.png"))
+    for path in notebooks:
+        check_notebook(path)
+    for figure in figures:
+        check_png(figure, "--results")
     for page in PAGES.glob("*.md"):
         text = page.read_text()
         if CLAIMS_MARKER in text:
-            text = text.replace(CLAIMS_MARKER, claims_table(results))
+            text = text.replace(CLAIMS_MARKER, table)
         if TALLY_MARKER in text:
             text = text.replace(TALLY_MARKER, tally_html(results))
         (src / page.name).write_text(text)
     shutil.copy(ROOT / "paper" / "errata.md", src / "errata.md")
-    for notebook in sorted(Path(args.notebooks).glob("*.ipynb")):
+    for notebook in notebooks:
         shutil.copy(notebook, src / notebook.name)
     extra = src.parent / "extra"
     (extra / "figures").mkdir(parents=True)
     shutil.copy(args.rulegraph, src / "rulegraph.svg")
-    for figure in sorted(Path(args.results).glob("*.png")):
+    for figure in figures:
         shutil.copy(figure, extra / "figures" / figure.name)
     forensic = sorted((Path(args.results) / "forensics").glob("*.png"))
     if forensic:  # the forensic figures the claims link to
@@ -66,6 +93,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", default="results/site")
     args = parser.parse_args(argv)
     config, pages = parser.checked(checked, args)
+    signal.signal(signal.SIGTERM, lambda signum, frame: sys.exit(128 + signum))  # clean up
     with tempfile.TemporaryDirectory(prefix="site-") as tmp:
         return parser.checked(build, args, config, pages, Path(tmp))
 
@@ -87,6 +115,8 @@ def checked(args) -> tuple[dict, dict]:
     if not isinstance(pages, dict):
         raise ParameterError("--pages-json: not a JSON object")
     out = Path(args.out)
+    if out.is_symlink():
+        raise ParameterError(f"--out = {args.out!r}: a symbolic link; not replaced")
     if out.exists() and not (out.is_dir() and ((out / ".buildinfo").is_file()
                                                or not any(out.iterdir()))):  # fmt: skip
         raise ParameterError(f"--out = {args.out!r}: exists and is not a built site (no "
@@ -96,24 +126,33 @@ def checked(args) -> tuple[dict, dict]:
 
 
 def build(args, config: dict, pages: dict, tmp: Path) -> int:
-    """Stage the pages in ``tmp`` and run Sphinx into ``--out``; its exit status."""
+    """Stage the pages in ``tmp``, run Sphinx into a temporary folder beside ``--out`` and swap
+    it in if Sphinx succeeds (`model.core.files.replace_folder`); Sphinx's exit status."""
     src = tmp / "src"
     src.mkdir()
-    try:
-        stage(src, args)
-    except FileNotFoundError as err:  # a results file the pages read (docs.values)
-        raise ParameterError(f"--results = {args.results!r}: {err}") from None
+    stage(src, args, config)
     settings = {"results": str(Path(args.results).resolve()), "extra": str(tmp / "extra"),
                 "config": config, "pages": pages}  # fmt: skip
     (src / "_settings.json").write_text(json.dumps(settings))
     env = {**os.environ, "SITE_SETTINGS": str(src / "_settings.json")}
     out = Path(args.out)
-    if out.exists():
-        shutil.rmtree(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    built = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name[:40]}.build-"))
     command = [sys.executable, "-m", "sphinx", "-b", "html", "-q", "-W", "--keep-going",
                "-c", str(ROOT / "docs"), "-d", str(tmp / "doctrees"), str(src),
-               str(out)]  # fmt: skip
-    return subprocess.run(command, env=env).returncode
+               str(built)]  # fmt: skip
+    try:
+        with subprocess.Popen(command, env=env) as sphinx:
+            try:
+                status = sphinx.wait()
+            finally:
+                if sphinx.poll() is None:  # ended by a signal: end Sphinx too
+                    sphinx.terminate()
+        if status == 0:
+            replace_folder(built, out)
+        return status
+    finally:
+        shutil.rmtree(built, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -8,7 +8,7 @@ import json
 import os
 from pathlib import Path
 
-import yaml
+from model.core import config as configuration
 
 ENV = "PAPER_CONFIG_JSON"
 DEFAULT = Path("config/config.yaml")
@@ -18,8 +18,7 @@ def workflow_config() -> dict:
     """The workflow's configuration sections (from PAPER_CONFIG_JSON) or config/config.yaml."""
     if os.environ.get(ENV):
         return json.loads(os.environ[ENV])
-    with open(DEFAULT) as f:
-        return yaml.safe_load(f)
+    return configuration.load(DEFAULT)
 
 
 def config_source() -> str:

@@ -14,8 +14,7 @@ import numpy as np
 from figures.common import check_targets, drawn, save
 from model.core.command_line import Parser
 from model.core.errors import ModelError, ParameterError
-from model.core.files import read_table
-from model.membrane.chart import Chart, interpolate, read
+from model.membrane.chart import Chart, interpolate, read, read_errors
 
 SAMPLES = 60  # points per curve
 
@@ -73,8 +72,8 @@ def main(argv: list[str] | None = None) -> int:
 
 def draw_and_save(args) -> int:
     check_targets(args.out)
-    error = read_table(args.error, "ERROR.csv")
-    tables = [read_table(path, "CHART.csv", read) for path in args.charts]
+    error = read_errors(args.error, "ERROR.csv")
+    tables = [read(path, "CHART.csv") for path in args.charts]
     try:
         stated = error.set_index("arc_deg")["stated_error_nu_F"]
         charts = [Chart(t, float(stated[float(t["arc_deg"].iloc[0])])) for t in tables]

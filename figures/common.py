@@ -5,6 +5,7 @@ job's configuration, and the drawing functions of the figures of one kind (ν_F 
 for Section 2.3; one panel per measure of a surface quantity for Section 3.3)."""
 
 import inspect
+import sys
 from pathlib import Path
 
 import matplotlib
@@ -18,8 +19,9 @@ from matplotlib.backend_bases import FigureCanvasBase  # noqa: E402
 from model.core import config as configuration  # noqa: E402
 from model.core.command_line import Parser  # noqa: E402
 from model.core.errors import ParameterError  # noqa: E402
-from model.core.files import read_json_object, read_table, writable  # noqa: E402
+from model.core.files import read_json_object, save_figures, writable  # noqa: E402
 from model.core.grid_error import grid_errors  # noqa: E402
+from model.core.results import read_results_table  # noqa: E402
 
 plt.rcParams.update(
     {
@@ -40,12 +42,27 @@ METADATA = {".pdf": {"CreationDate": None}}
 
 
 def save(fig, *paths: str | Path) -> None:
-    """Save ``fig`` to every path (format from the suffix) and close it."""
-    for path in paths:
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(path, bbox_inches="tight", metadata=METADATA.get(path.suffix.lower()))
-    plt.close(fig)
+    """Save ``fig`` to every path (format from the suffix), atomically and together
+    (`model.core.files.save_figures`), and close it."""
+    try:
+        save_figures(fig, paths, bbox_inches="tight", metadata_by_suffix=METADATA)
+    finally:
+        plt.close(fig)
+
+
+# the results table each figure module draws (`model.core.columns`), where it
+# is not the module's own name (the two work-precision tables declare the same columns)
+TABLES = {"forensics_membrane": "forensics/membrane",
+          "work_precision": "work_precision/membrane"}  # fmt: skip
+
+
+def table_of(draw) -> str:
+    """The results table the figure module of ``draw`` reads (`TABLES`); the module's name
+    from its spec, as ``python -m figures.NAME`` runs it as __main__."""
+    module = sys.modules[draw.__module__]
+    spec = getattr(module, "__spec__", None)
+    name = spec.name.rpartition(".")[2] if spec else Path(module.__file__).stem
+    return TABLES.get(name, name)
 
 
 def run(draw, argv: list[str] | None = None, section: str | None = None) -> int:
@@ -68,15 +85,16 @@ def run(draw, argv: list[str] | None = None, section: str | None = None) -> int:
 
 def draw_and_save(draw, args) -> int:
     check_targets(args.targets)
-    data = read_table(args.source, "DATA.csv")
+    data = read_results_table(args.source, table_of(draw), flag="DATA.csv")
     parameters = inspect.signature(draw).parameters
     tables = {}
     for entry in args.table:
         name, _, path = entry.partition("=")
         if name not in parameters or name in ("data", "scene") or not path:
             raise ParameterError(f"--table = {entry!r}: this figure reads no table {name!r}")
-        read = read_json_object if path.endswith(".json") else read_table
-        tables[name] = read(path, f"--table {name}")
+        tables[name] = (read_json_object(path, f"--table {name}") if path.endswith(".json")
+                        else read_results_table(path, Path(path).stem,
+                                                flag=f"--table {name}"))  # fmt: skip
     if "scene" not in parameters:
         if args.config:
             raise ParameterError(f"--config = {args.config!r}: this figure takes no scene")

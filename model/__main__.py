@@ -40,7 +40,7 @@ from pathlib import Path
 from model.core import config as configuration
 from model.core.command_line import Parser
 from model.core.errors import ConvergenceError, InadmissibleScene, ParameterError
-from model.core.files import read_table, writable, write_csv, write_json
+from model.core.files import csv_writer, read_table, writable, write_all, write_csv, write_json
 from model.core.products import DESCRIPTIONS, compute
 
 EXIT = {ParameterError: 2, InadmissibleScene: 3, ConvergenceError: 4}
@@ -128,7 +128,8 @@ def run_json(args) -> int:
 
 
 def compute_all(args) -> int:
-    """Every product computed (its --out checked first) before any is written."""
+    """Every product computed (its --out checked first) before any is written; the outputs
+    renamed together (`model.core.files.write_all`)."""
     for out in args.out:
         output(out, "--out")
     if args.config_json is not None:
@@ -141,8 +142,8 @@ def compute_all(args) -> int:
         log.info("computing %s", name)
         tables.append(compute(name, config))
         log.info("computed %s in %.2f s", name, time.perf_counter() - start)
-    for out, table in zip(args.out, tables, strict=True):
-        write_csv(table, out)
+    write_all([(out, csv_writer(table)) for out, table in zip(args.out, tables, strict=True)])
+    for out, table in zip(args.out, tables, strict=True):  # renamed together, or none
         log.info("wrote %s (%d rows)", out, len(table))
     return 0
 
@@ -226,8 +227,23 @@ the mean over the T_max repeats, its standard error and a seeded bootstrap inter
 
 
 def run_infer(args) -> int:
-    import json
+    """`infer_measurement`; a refused answer names the unit a length without one was read in
+    ("--radius 5 read as 5 m")."""
+    from model.experiment import rig
 
+    lengths = {"--width": args.width, "--radius": args.radius, "--curvature": args.curvature}
+    try:
+        return infer_measurement(args)
+    except (ParameterError, InadmissibleScene) as err:
+        assumed = rig.assumed_units(lengths)
+        other_option = str(err).startswith("--") and not str(err).startswith(tuple(lengths))
+        if not assumed or other_option:
+            raise
+        raise type(err)(f"{err} ({'; '.join(assumed)})") from None
+
+
+def infer_measurement(args) -> int:
+    from model.core.files import json_text, write_text
     from model.core.validation import require_finite as number
     from model.core.validation import require_in_open_interval
     from model.experiment import inference as infer
@@ -274,20 +290,18 @@ def run_infer(args) -> int:
                             resamples, seed, chart_dir)
     notes = infer.assumptions(methods, material, chart_dir)
     table = infer.report(measurement, estimates, level) + "".join(f"\nassumed: {a}" for a in notes)
+    result = {"inputs": {"T0_N": t0, "T_max_N": list(tmax), "arc_rad": measurement.arc,
+                         "width_m": measurement.width, "density_kg_m2": measurement.density,
+                         "r0_m": measurement.r0, "c_m": measurement.c, "V_m_s": measurement.V},
+              "nondimensional": infer.nondimensional(measurement), "assumptions": notes,
+              "bootstrap": {"level": level, "resamples": resamples, "seed": seed},
+              "methods": {k: e.as_dict() for k, e in estimates.items()}}
+    text = json_text(result, f"--json = {args.json!r}") if args.json else None  # NaN: refused
     print(table, file=sys.stderr if args.json == "-" else sys.stdout)
-    if args.json:
-        result = {"inputs": {"T0_N": t0, "T_max_N": list(tmax), "arc_rad": measurement.arc,
-                             "width_m": measurement.width, "density_kg_m2": measurement.density,
-                             "r0_m": measurement.r0, "c_m": measurement.c,
-                             "V_m_s": measurement.V},
-                  "nondimensional": infer.nondimensional(measurement), "assumptions": notes,
-                  "bootstrap": {"level": level, "resamples": resamples, "seed": seed},
-                  "methods": {k: e.as_dict() for k, e in estimates.items()}}
-        text = json.dumps(result, indent=2)
-        if args.json == "-":
-            print(text)
-        else:
-            Path(args.json).write_text(text + "\n")
+    if args.json == "-":
+        print(text, end="")
+    elif args.json:
+        write_text(text, args.json)
     return 0
 
 

@@ -46,10 +46,12 @@ SECTION_CODE["forensics_foundation"] = sorted({*SECTION_CODE["foundation"],
                                                "model/core/parallel.py"})  # fmt: skip
 
 
-# the model's input checks and argument parser (`model.core.files`, `model.core.command_line`),
+# the model's input checks, the results' declared columns and the argument parser
+# (`model.core.files`, `model.core.results`, `model.core.columns`, `model.core.command_line`),
 # imported by the figure scripts, the notebook runner and the site's build
-INPUT_CHECKS = ["model/__init__.py", "model/core/__init__.py", "model/core/command_line.py",
-                "model/core/errors.py", "model/core/files.py"]  # fmt: skip
+INPUT_CHECKS = ["model/__init__.py", "model/core/__init__.py", "model/core/columns.py",
+                "model/core/command_line.py", "model/core/errors.py", "model/core/files.py",
+                "model/core/results.py"]  # fmt: skip
 
 
 # what a figure script imports besides the shared drawing module and the input checks

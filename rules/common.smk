@@ -1,9 +1,11 @@
 # Functions shared by every rules file; the code lists of the rules are in rules/code.py.
 
-from pathlib import PurePosixPath
+import sys
+from pathlib import Path, PurePosixPath
 
 import psutil
 
+from model.core.files import write_text
 from model.core.products import PRODUCTS
 from rules.code import CLI as CLI_CODE
 from rules.code import INPUT_CHECKS, SECTION_CODE, Drawing, figure_code, package_code
@@ -67,3 +69,52 @@ def report_labels(name, kind="table"):
         return {"result": words, "kind": kind}
 
     return labels
+
+
+def job_config_text(cfg):
+    """The text of a job's configuration file (rule job_config writes it and a newline)."""
+    return json.dumps(cfg, indent=1, sort_keys=True)
+
+
+def workflow_config_text(cfg):
+    """The text of results/config.json (rule workflow_config)."""
+    return json.dumps(cfg, sort_keys=True)
+
+
+# options of a Snakemake invocation that executes no job (Snakemake decides that after the
+# Snakefile is read, so the Snakefile reads it from the command line)
+NO_EXECUTION = {"-n", "--dry-run", "--dryrun", "--lint", "--rulegraph", "--dag", "--d3dag",
+                "--filegraph", "--list", "-l", "--list-rules", "--list-target-rules", "--summary",
+                "-S", "--detailed-summary", "-D", "--list-changes", "--list-params-changes",
+                "--list-code-changes", "--list-input-changes", "--report", "--unlock",
+                "--cleanup-metadata", "--touch", "-t", "--delete-all-output",
+                "--delete-temp-output", "--archive", "--containerize", "--print-compilation",
+                "--list-untracked", "--lu", "--generate-unit-tests"}
+
+
+def executes(argv):
+    """Whether this Snakemake process may execute jobs: the main process, and none of
+    `NO_EXECUTION` (nor a short-option cluster such as -np) on its command line."""
+    if not workflow.is_main_process:
+        return False
+    for arg in argv[1:]:
+        if arg.split("=")[0] in NO_EXECUTION:
+            return False
+        if arg[:1] == "-" and arg[1:2] != "-" and arg[1:].isalpha() and "n" in arg[1:]:
+            return False
+    return True
+
+
+def refresh_job_configs(job_configs, cfg):
+    """Rewrite every results/config/<job>.json (and results/config.json) that exists but holds
+    another configuration than the job would read now, when this invocation executes jobs
+    (`executes`; a dry run writes nothing): its jobs then rerun on its newer date, whether or
+    not .snakemake/metadata remembers the parameters it was written with (a checkout holding
+    results/ without it, a metadata folder removed)."""
+    if not executes(sys.argv):
+        return
+    files = {f"results/config/{job}.json": job_config_text(c) for job, c in job_configs.items()}
+    files["results/config.json"] = workflow_config_text(cfg)
+    for path, text in files.items():
+        if Path(path).is_file() and Path(path).read_text() != text + "\n":
+            write_text(text + "\n", path)

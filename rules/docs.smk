@@ -48,7 +48,7 @@ SITE_PAGES = {
 rule workflow_config:
     # the configuration the workflow ran with, for the notebooks' pages and the site
     params:
-        cfg=json.dumps(config, sort_keys=True),
+        cfg=workflow_config_text(config),
     output:
         "results/config.json",
     log:

@@ -24,7 +24,7 @@ sys.path.insert(0, str(ROOT))
 from docs.notebook import ENV  # noqa: E402
 from model.core.command_line import Parser  # noqa: E402
 from model.core.errors import ParameterError  # noqa: E402
-from model.core.files import read_json_object, writable  # noqa: E402
+from model.core.files import atomic_write, read_json_object, writable  # noqa: E402
 
 
 def execute(path: str | Path, timeout: int = 600, config_json: str | None = None):
@@ -71,11 +71,7 @@ def main(argv: list[str] | None = None) -> int:
     notebook = execute(args.notebook, config_json=config_json)
     print(f"executed {args.notebook} in {time.perf_counter() - start:.1f} s", file=sys.stderr)
     if args.out:
-        out = Path(args.out)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        tmp = out.with_suffix(".ipynb.tmp")
-        nbformat.write(notebook, tmp)
-        tmp.replace(out)
+        atomic_write(args.out, lambda tmp: nbformat.write(notebook, tmp))
     return 0
 
 

@@ -38,8 +38,7 @@ def small_config() -> dict:
         "theta": [{"n_theta_contact": n} for n in (12, 18, 24)],  # multiples of 3
         "x": [[4, 12], [6, 12], [8, 12]],
         "r": [{"n_r": n} for n in (9, 11, 13)],
-        # through the small grid (a --configfile merges into the full config's sequences, so
-        # every one of them must be named here)
+        # through the small grid (every sequence of the full study named)
         "x_edge": [{"n_x_contact": n, "foundation_stretch": [s, 4.0]}
                    for n, s in ((4, 2.0), (6, 4.0), (8, 8.0))],
     }
@@ -54,7 +53,7 @@ def small_config() -> dict:
     cfg["forensics"]["foundation"]["uniform_grids"] = [[4, 12]]
     wp = cfg["work_precision"]
     wp["repeats"] = 1
-    # every scene and method of the full study (a --configfile merges into it), on small grids
+    # every scene and method of the full study, on small grids
     m_wp = wp["membrane"]
     small = {2: [[9, 5], [17, 9], [33, 17]], 4: [[13, 7], [25, 13], [49, 25]],
              "spectral": [[9, 5], [13, 7], [17, 9]]}  # fmt: skip

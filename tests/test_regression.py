@@ -10,6 +10,7 @@ text, ``none`` where an error row has none); a column with ``words: true`` compa
 only, every number in it masked.
 """
 
+import math
 import re
 from pathlib import Path
 
@@ -18,6 +19,8 @@ import pandas as pd
 import pytest
 import yaml
 
+from model.core import columns
+from model.core.columns import column_kinds
 from model.core.products import PRODUCTS
 
 REFERENCE = Path(__file__).parent / "reference"
@@ -41,27 +44,64 @@ def text(column: pd.Series) -> np.ndarray:
     return column.astype(object).where(column.notna(), "").astype(str).to_numpy()
 
 
-def compare_tables(computed: pd.DataFrame, reference: pd.DataFrame, tol: dict) -> list[str]:
-    """Every way ``computed`` differs from ``reference`` beyond ``tol``, as messages."""
+def unchecked(column: pd.Series, kind: str) -> int | None:
+    """The first row of ``column`` that is not a value of ``kind`` (`model.core.files`): a
+    missing, non-finite or text cell where the table promises a number; None if every row is."""
+    if kind == columns.TEXT:
+        return None
+    cells = column.astype(object).to_numpy()
+    for i, cell in enumerate(cells):
+        if cell == columns.NONE and kind in (columns.NUMBER_OR_NONE, columns.FLAG_OR_NONE):
+            continue
+        if kind in (columns.FLAG, columns.FLAG_OR_NONE):
+            if not (isinstance(cell, bool | np.bool_) or cell in ("True", "False")):
+                return i
+            continue
+        if kind == columns.NUMBER_OR_BLANK and (cell is None or cell != cell):  # NaN: a blank cell
+            continue
+        try:
+            value = float(cell)
+        except (TypeError, ValueError):
+            return i
+        if isinstance(cell, bool | np.bool_) or not math.isfinite(value):
+            return i
+    return None
+
+
+def compare_tables(computed: pd.DataFrame, reference: pd.DataFrame, tol: dict,
+                   kinds: dict | None = None) -> list[str]:
+    """Every way ``computed`` differs from ``reference`` beyond ``tol``, as messages. Each
+    column must hold values of its kind in both tables (``kinds``, as the product declares
+    them, `model.core.columns`; a column not declared holds finite numbers): a
+    missing or non-finite value is a difference, whatever the tolerance."""
     problems = []
+    kinds = kinds or {}
     if list(computed.columns) != list(reference.columns):
         return [f"columns differ: {list(computed.columns)} != {list(reference.columns)}"]
     if len(computed) != len(reference):
         return [f"row counts differ: {len(computed)} != {len(reference)}"]
     for column in reference.columns:
         ref, new = reference[column], computed[column]
-        if pd.api.types.is_numeric_dtype(ref) and not pd.api.types.is_bool_dtype(ref):
-            t = tol.get("columns", {}).get(column, tol["default"])
+        kind = columns.kind_of(kinds, column)
+        t = tol.get("columns", {}).get(column, tol["default"])
+        bad = [(which, row) for which, table in (("reference", ref), ("result", new))
+               if (row := unchecked(table, kind)) is not None]  # fmt: skip
+        if bad:
+            which, i = bad[0]
+            cell = (ref if which == "reference" else new).iloc[i]
+            problems.append(f"{column}: row {i} of the {which} is {cell!r}, not a {kind}")
+        elif kind in (columns.NUMBER, columns.NUMBER_OR_BLANK):
             ref_v, new_v = ref.to_numpy(float), new.to_numpy(float)
+            both_blank = np.isnan(ref_v) & np.isnan(new_v)
             excess = np.abs(new_v - ref_v) - (t["atol"] + t["rtol"] * np.abs(ref_v))
-            if (excess > 0).any() or np.isnan(new_v).any():
-                i = int(np.nanargmax(excess))
+            excess = np.where(both_blank, -1.0, np.where(np.isnan(excess), np.inf, excess))
+            if (excess > 0).any():
+                i = int(np.argmax(excess))
                 problems.append(
                     f"{column}: row {i} is {new_v[i]:.17g}, reference {ref_v[i]:.17g} "
                     f"(rtol {t['rtol']}, atol {t['atol']})"
                 )
         else:
-            t = tol.get("columns", {}).get(column, tol["default"])
             differ = [i for i, (a, b) in enumerate(zip(text(ref), text(new), strict=True))
                       if not same_text(a, b, t)]  # fmt: skip
             if differ:
@@ -94,7 +134,8 @@ def test_product_matches_reference(name, product_table):
     tol = tolerances()
     assert name in tol, f"no tolerances for {name} in tests/reference/tolerances.yaml"
     computed = product_table(name)
-    problems = compare_tables(computed, pd.read_csv(reference_file), tol[name])
+    problems = compare_tables(computed, pd.read_csv(reference_file), tol[name],
+                              column_kinds(name))
     assert not problems, f"{name} differs from its reference copy:\n" + "\n".join(problems)
 
 
@@ -114,24 +155,66 @@ def test_work_precision_errors_match_reference(section, small_workflow):
     table = pd.read_csv(small_workflow / "results" / f"{name}.csv")
     assert table["seconds"].gt(0).all() and table["blas_kernel"].notna().all()
     computed = table.drop(columns=TIMINGS)
-    problems = compare_tables(computed, pd.read_csv(reference_file), tolerances()[name])
+    problems = compare_tables(computed, pd.read_csv(reference_file), tolerances()[name],
+                              column_kinds(name))
     assert not problems, f"{name} differs from its reference copy:\n" + "\n".join(problems)
 
 
 def test_comparison_catches_a_change_beyond_tolerance():
     """The comparator fails a table whose value moved by more than the tolerance."""
     reference = pd.DataFrame({"x": [1.0, 2.0], "kind": ["a", "b"]})
-    tol = {"default": {"rtol": 1e-12, "atol": 0.0}}
-    assert compare_tables(reference.copy(), reference, tol) == []
+    tol, kinds = {"default": {"rtol": 1e-12, "atol": 0.0}}, {"kind": columns.TEXT}
+    assert compare_tables(reference.copy(), reference, tol, kinds) == []
     moved = reference.copy()
     moved.loc[1, "x"] = 2.0 * (1 + 1e-9)
-    assert compare_tables(moved, reference, tol)
+    assert compare_tables(moved, reference, tol, kinds)
     relabelled = reference.copy()
     relabelled.loc[0, "kind"] = "c"
-    assert compare_tables(relabelled, reference, tol)
-    blank = pd.DataFrame({"x": [1.0, 2.0], "kind": [None, "b"]})  # empty cells compare equal
-    assert compare_tables(blank.copy(), blank, tol) == []
-    assert compare_tables(reference, blank, tol)
+    assert compare_tables(relabelled, reference, tol, kinds)
+    blank = pd.DataFrame({"x": [1.0, 2.0], "kind": [None, "b"]})  # a declared text column's
+    assert compare_tables(blank.copy(), blank, tol, kinds) == []  # empty cells compare equal
+    assert compare_tables(reference, blank, tol, kinds)
+
+
+def corrupted(table: pd.DataFrame, how: str) -> pd.DataFrame:
+    """``table`` with its first numeric column's cell in row 1 blanked or made inf, or the
+    whole column blanked."""
+    table = table.copy()
+    column = next(c for c in table.columns if pd.api.types.is_float_dtype(table[c]))
+    if how == "blanked column":
+        table[column] = np.nan
+    else:
+        table.loc[1, column] = np.nan if how == "blanked cell" else np.inf
+    return table
+
+
+@pytest.mark.parametrize("name", ["figure4", "table1", "stress/membrane", "chart/nodes"])
+@pytest.mark.parametrize("how", ["blanked cell", "blanked column", "inf cell"])
+def test_a_missing_or_infinite_value_fails_the_comparison_in_either_table(name, how):
+    """A blanked cell, a blanked column or an inf cell in a reference copy or in a result is a
+    difference, whatever the tolerance: NaN compares False with everything, so an excess test
+    alone (|new - ref| > tol) would pass it."""
+    reference = pd.read_csv(REFERENCE / f"{name}.csv")
+    tol, kinds = tolerances()[name], column_kinds(name)
+    assert compare_tables(reference.copy(), reference, tol, kinds) == []
+    bad = corrupted(reference, how)
+    # as the test reads both: through a CSV file
+    bad = pd.read_csv(pd.io.common.StringIO(bad.to_csv(index=False)))
+    for computed, ref in ((bad, reference), (reference, bad)):
+        problems = compare_tables(computed, ref, tol, kinds)
+        assert problems and ("not a number" in problems[0]), problems
+
+
+def test_a_declared_text_column_holds_words_and_a_none_column_numbers_or_none():
+    """`none` is a value only where the table declares `number or none`; a word in a column
+    declared `number or none` is a difference."""
+    tol = {"default": {"rtol": 0.0, "atol": 0.0}}
+    kinds = {"nu_F": columns.NUMBER_OR_NONE}
+    reference = pd.DataFrame({"nu_F": ["0.25", "none"]})
+    assert compare_tables(reference.copy(), reference, tol, kinds) == []
+    assert compare_tables(pd.DataFrame({"nu_F": ["0.25", "nan"]}), reference, tol, kinds)
+    assert compare_tables(pd.DataFrame({"nu_F": ["0.25", "n/a"]}), reference, tol, kinds)
+    assert compare_tables(reference, reference, tol, {})  # undeclared: numbers only
 
 
 
@@ -139,12 +222,13 @@ def test_text_numbers_compare_with_the_tolerance_and_words_without_numbers():
     """A number in a text column moves within its tolerance, not beyond; ``none`` against a
     number differs; a ``words`` column ignores its numbers but not its words."""
     tol = {"default": {"rtol": 1e-9, "atol": 0.0}, "columns": {"message": {"words": True}}}
+    kinds = {"nu_F": columns.NUMBER_OR_NONE, "message": columns.TEXT}
     reference = pd.DataFrame({"nu_F": ["0.25", "none"], "message": ["none", "x = 1.5 > 1"]})
     near = pd.DataFrame({"nu_F": ["0.2500000000001", "none"], "message": ["none", "x = 1.7 > 2"]})
-    assert compare_tables(near, reference, tol) == []
+    assert compare_tables(near, reference, tol, kinds) == []
     for column, cell in (("nu_F", "0.2500001"), ("nu_F", "none"), ("message", "y = 1.5 > 1")):
         moved = reference.copy()
         moved.loc[0 if column == "nu_F" else 1, column] = cell
         if cell == "none":
             moved.loc[0, "nu_F"], moved.loc[1, "nu_F"] = "none", "0.25"
-        assert compare_tables(moved, reference, tol), (column, cell)
+        assert compare_tables(moved, reference, tol, kinds), (column, cell)

@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import yaml
 from conftest import copy_of
 from scratch import ROOT, planned_rules, scratch_copy, snakemake
 
@@ -94,7 +95,9 @@ def test_configuration_values_never_reach_a_shell(tmp_path):
     repo = scratch_copy(tmp_path)
     name = "x' ; $(touch PWNED) ; y.csv"
     shutil.copy(repo / "data" / "table1_raw.csv", repo / "data" / name)
-    (repo / "weird.yaml").write_text(f"experiment:\n  raw_data: \"data/{name}\"\n")
+    cfg = yaml.safe_load((repo / "config" / "config.yaml").read_text())
+    cfg["experiment"]["raw_data"] = f"data/{name}"  # a --configfile is read whole
+    (repo / "weird.yaml").write_text(yaml.safe_dump(cfg))
     snakemake(repo, "results/table1.csv", "--configfile", "weird.yaml")
     assert (repo / "results" / "table1.csv").is_file()
     assert not list(repo.rglob("PWNED")), "a configuration value was executed"

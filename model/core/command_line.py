@@ -5,12 +5,23 @@ status 2, like every other refused input (`model.core.errors`); ``--help`` still
 usage in full."""
 
 import argparse
+import re
 
 from model.core.errors import ParameterError
 
+# an argument starting with a minus and a digit is a value, never an option: "--curvature
+# -20cm" and "--curvature -1e-3" as "--curvature=-20cm" (argparse took only -20 and -.5 as
+# numbers before Python 3.13; no option of the project starts with a digit)
+NEGATIVE_VALUE = re.compile(r"^-\.?\d")
+
 
 class Parser(argparse.ArgumentParser):
-    """`argparse.ArgumentParser` whose errors are one line (``PROG: error: MESSAGE``)."""
+    """`argparse.ArgumentParser` whose errors are one line (``PROG: error: MESSAGE``), and
+    that reads an argument starting with a minus and a digit as a value (`NEGATIVE_VALUE`)."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = NEGATIVE_VALUE
 
     def error(self, message: str):
         self.exit(2, f"{self.prog}: error: {message}\n")

@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from model.core import resources
 from model.core.errors import ParameterError
 from model.experiment.capstan import capstan_mu
 from model.experiment.rig import G_N, Measurement
@@ -96,7 +97,7 @@ def chart_values(m: Measurement, material: dict, chart_dir: Path) -> tuple[np.nd
     the belt equation's change of ν_F between the chart's inertia ϱV²/τ_0 (``material``'s V
     and g) and the measurement's β Fr² (the chart is built at one speed). The chart holds one
     width l and one E, ν: ParameterError unless l = w/r_0 is ``material``'s l."""
-    from model.membrane.chart import Chart, arc_name, interpolate, mu_capstan, read
+    from model.membrane.chart import Chart, arc_name, interpolate, mu_capstan, read, read_errors
 
     arc_deg = math.degrees(m.arc)
     path = chart_dir / f"arc{arc_name(arc_deg)}.csv"
@@ -108,12 +109,14 @@ def chart_values(m: Measurement, material: dict, chart_dir: Path) -> tuple[np.nd
         raise ParameterError(f"--width/--radius: w/r0 = {m.width / m.r0:.6g} but the chart is "
                              f"for l = {material['l']:g} (membrane.scene.l); leave out --chart "
                              "for the 2-D solve")  # fmt: skip
-    stated = read(errors_path)
+    stated = read_errors(errors_path, "--chart")
     stated = stated[np.isclose(stated["arc_deg"].astype(float), arc_deg)]
     if stated.empty:
         raise ParameterError(f"--chart: {errors_path} states no error for arc {arc_deg:g}: "
                              "rerun `snakemake --cores 2 chart`")
-    chart = Chart(read(path), float(stated["stated_error_nu_F"].iloc[0]))
+    nodes = read(path, "--chart")
+    check_belt_nodes(nodes, material, f"--chart = {str(path)!r}")
+    chart = Chart(nodes, float(stated["stated_error_nu_F"].iloc[0]))
     chart_speed = material["V"] / math.sqrt(material["g"])  # the chart's Froude number
     values, errors = [], []
     for R in m.ratio:
@@ -123,6 +126,26 @@ def chart_values(m: Measurement, material: dict, chart_dir: Path) -> tuple[np.nd
         values.append(correction * mu_capstan(float(R), chart.arc_deg))
         errors.append(chart.stated_error_nu_F + speed_effect)
     return np.array(values), np.array(errors)
+
+
+BELT_AGREES = 1e-9  # a c = 0 node against the belt equation solved again (Brent to 1e-14)
+
+
+def check_belt_nodes(nodes, material: dict, where: str) -> None:
+    """ParameterError naming the first result node at c = 0 of the chart ``nodes`` whose ν_F
+    is not the belt equation's for the chart's scene (τ₀ = r₀ = 1, ϱ = β/g, E, ν, V, g of
+    ``material``, `model.membrane.chart.chart_scene`): the chart was edited, or made with
+    another configuration than ``--config``."""
+    for i, row in enumerate(nodes.itertuples(index=False), start=1):
+        if row.status != "result" or float(row.c) != 0:
+            continue
+        belt = belt_nu_F(float(row.ratio), 1.0, 1.0, float(row.beta) / material["g"],
+                         material["g"], material["V"], arc=math.radians(float(row.arc_deg)))
+        if abs(float(row.nu_F) - belt) > BELT_AGREES + 10 * float(row.nu_F_error):
+            raise ParameterError(f"{where}: row {i} (node {row.node}), column 'nu_F': "
+                                 f"{row.nu_F} at c = 0, but the belt equation gives "
+                                 f"{belt!r} for membrane.scene of --config: the chart was "
+                                 "edited or made with another configuration")  # fmt: skip
 
 
 def membrane_values(m: Measurement, material: dict, plan: Plan,
@@ -147,8 +170,18 @@ def standard_error(values) -> float | None:
     return float(values.std(ddof=1) / math.sqrt(len(values))) if len(values) > 1 else None
 
 
+MAX_RESAMPLES = 10**7  # a percentile interval settles long before (2000 by default)
+
+
 def resample(n: int, resamples: int, seed: int) -> np.ndarray:
-    """Indices (resamples × n) of bootstrap resamples of n repeats, from ``seed``."""
+    """Indices (resamples × n) of bootstrap resamples of n repeats, from ``seed``;
+    ParameterError for more than `MAX_RESAMPLES` or more than the memory available
+    (`model.core.resources`)."""
+    if not 1 <= resamples <= MAX_RESAMPLES:
+        raise ParameterError(f"--resamples = {resamples}: must be in 1 ... {MAX_RESAMPLES:.0e} "
+                             "(a percentile interval settles long before)")  # fmt: skip
+    resources.require(f"--resamples = {resamples} of {n} repeats",
+                      resources.bootstrap_bytes(resamples, n))
     return np.random.default_rng(seed).integers(0, n, size=(resamples, n))
 
 

@@ -26,16 +26,29 @@ from model.core.validation import require_finite
 G_N = 9.80665  # standard gravity (m/s²): gram-force, and the weight of the fabric
 LENGTH_UNITS = {"m": 1.0, "cm": 1e-2, "mm": 1e-3}
 WORDS = {"width": "strip width w", "r0": "cylinder radius r0"}
-LENGTH = re.compile(r"\s*(?P<value>[^a-z\s]+)\s*(?P<unit>m|cm|mm)?\s*")
+NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"  # 5, -20, 2.5e-3, .5, 1E-9
+LENGTH = re.compile(rf"\s*(?P<value>{NUMBER})\s*(?P<unit>m|cm|mm)?\s*")
 
 
 def length(name: str, text) -> float:
-    """A length in metres from ``text``: a number in m, or with a unit suffix m, cm or mm."""
+    """A length in metres from ``text``: a number (an exponent allowed: 1e-9, 2.5e-3m) in m,
+    or with a unit suffix m, cm or mm."""
     match = LENGTH.fullmatch(str(text))
     if match is None:
-        raise ParameterError(f"{name} = {text!r}: a length is a number with an optional unit "
-                             f"{', '.join(LENGTH_UNITS)} (default m)")  # fmt: skip
+        raise ParameterError(f"{name} = {text!r}: a length is a number (e.g. 3, -2.5e-3) with "
+                             f"an optional unit {', '.join(LENGTH_UNITS)} (default m)")  # fmt: skip
     return require_finite(name, match["value"]) * LENGTH_UNITS[match["unit"] or "m"]
+
+
+def assumed_units(lengths: dict[str, str]) -> list[str]:
+    """How each length of ``lengths`` (option -> text) given without a unit was read, e.g.
+    "--radius 5 read as 5 m" (a zero needs no unit): for a refused answer to say."""
+    out = []
+    for name, text in lengths.items():
+        match = LENGTH.fullmatch(str(text))
+        if match and not match["unit"] and float(match["value"]) != 0:
+            out.append(f"{name} {match['value']} read as {match['value']} m")
+    return out
 
 
 def gram_force(grams: float) -> float:

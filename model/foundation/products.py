@@ -31,7 +31,7 @@ import numpy as np
 import pandas as pd
 
 from model.core.errors import InadmissibleScene, ResolutionError
-from model.core.files import writable
+from model.core.files import writable, write_npz
 from model.core.progress import Progress
 from model.foundation.balance import imbalance, resultants
 from model.foundation.contact import Solution, solve_scene
@@ -93,13 +93,12 @@ def measures(sol: Solution) -> dict[str, float]:
 
 
 def save_fields(sol: Solution, path: Path) -> None:
-    """The fields on ω̄ (r = a) of one scene as .npz, for the notebook, with the load y the
-    shell passes to the foundation and the `SAVED_MEASURES` (the forensic study reads Figure
-    9's solves from them: `model.foundation.forensics`)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
+    """The fields on ω̄ (r = a) of one scene as .npz (atomically), for the notebook, with the
+    load y the shell passes to the foundation and the `SAVED_MEASURES` (the forensic study
+    reads Figure 9's solves from them: `model.foundation.forensics`)."""
     s = sol.scene
     m = measures(sol)
-    np.savez_compressed(
+    write_npz(
         path,
         x=sol.x, theta=sol.theta, u=sol.u, traction=sol.traction,
         shear=np.sqrt(np.abs(sol.shear_squared)), stress=np.sqrt(np.abs(sol.stress_squared)),

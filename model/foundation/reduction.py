@@ -37,6 +37,7 @@ import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sps
 
+from model.core import resources
 from model.core.operator import DiscreteOperator
 from model.core.theta_grid import theta_grid
 from model.foundation.assembly import foundation_module, module_params, shell_module
@@ -72,6 +73,7 @@ class ReducedProblem:
     def __init__(self, scene: Scene, numerics: Numerics):
         self.scene, self.numerics = scene, numerics
         self.shape = numerics_shape(scene, numerics)
+        resources.require_foundation(self.shape, numerics)  # before anything is allocated
         self.symmetric = bool(numerics.x_symmetric)
         self.theta = theta_grid(self.shape[1], numerics.theta_width)
         self.grid = ContactGrid(scene, self.shape, numerics.foundation_stretch, self.theta)

@@ -33,6 +33,7 @@ import pandas as pd
 from scipy.interpolate import BarycentricInterpolator
 
 from model.core.errors import InadmissibleScene, ParameterError
+from model.core.results import read_results_table
 from model.core.stress import NONE, attempt, message, number
 from model.membrane.belt import capstan_nu_F
 from model.membrane.grid_sequence import Plan, grid_text, nu_F_estimate, plan_from
@@ -159,10 +160,73 @@ def merge(cfg: dict, arc_deg: float, chunks: list[pd.DataFrame]) -> pd.DataFrame
     return table.sort_values("node", ignore_index=True)[list(COLUMNS)]
 
 
-def read(path) -> pd.DataFrame:
-    """A chart or chunk CSV as written: the text columns as text (``none`` stays a word)."""
-    text = ("status", "method", *VALUE_COLUMNS, "grids", "message")
-    return pd.read_csv(path, dtype=dict.fromkeys(text, str), keep_default_na=False)
+STATUSES = ("result", "InadmissibleScene", "ConvergenceError", "ResolutionError")
+CONSISTENT = 1e-12  # relative: a column recomputed from the others, written with repr
+
+
+def read(path, flag: str | None = None) -> pd.DataFrame:
+    """A chart or chunk CSV as written (``none`` stays a word), through the checked reader
+    (`model.core.results.read_results_table`, its columns as ``chart/nodes`` declares them) and
+    checked as a chart (`check_nodes`): ParameterError naming the file, row and column."""
+    table = read_results_table(path, "chart/nodes", flag=flag, columns=COLUMNS)
+    check_nodes(table, f"{flag} = {str(path)!r}" if flag else str(path))
+    return table
+
+
+def check_nodes(table: pd.DataFrame, where: str) -> None:
+    """ParameterError naming the first row of the chart ``table`` that is not what `node_row`
+    writes: a status of `STATUSES`; a result with every value column a number, a non-negative
+    error, μ_capstan = ln(R)/θ, correction = ν_F/μ_capstan and its error ν_F's error over
+    μ_capstan (so a value edited alone is caught); an error row with no value."""
+    for i, row in enumerate(table.itertuples(index=False), start=1):
+        at = f"{where}: row {i} (node {row.node})"
+        if row.status not in STATUSES:
+            raise ParameterError(f"{at}, column 'status': {row.status!r} is not one of "
+                                 f"{', '.join(STATUSES)}")  # fmt: skip
+        if not float(row.ratio) > 1:
+            raise ParameterError(f"{at}, column 'ratio': {row.ratio!r} is not above 1")
+        values = {c: getattr(row, c) for c in VALUE_COLUMNS}
+        if row.status != "result":
+            given = [c for c, v in values.items() if v != NONE]
+            if given:
+                raise ParameterError(f"{at}, column {given[0]!r}: a value in a row whose "
+                                     f"status is {row.status}")  # fmt: skip
+            continue
+        missing = [c for c, v in values.items() if v == NONE]
+        if missing:
+            raise ParameterError(f"{at}, column {missing[0]!r}: none in a result row")
+        nu_F, error, correction, correction_error = (float(values[c]) for c in VALUE_COLUMNS)
+        mu = mu_capstan(float(row.ratio), float(row.arc_deg))
+        expected = {"mu_capstan": (float(row.mu_capstan), mu),
+                    "correction": (correction, nu_F / mu),
+                    "correction_error": (correction_error, error / mu)}  # fmt: skip
+        if error < 0:
+            raise ParameterError(f"{at}, column 'nu_F_error': {error!r} is negative")
+        for column, (got, want) in expected.items():
+            if not math.isclose(got, want, rel_tol=CONSISTENT, abs_tol=1e-300):
+                raise ParameterError(f"{at}, column {column!r}: {got!r}, but the row's other "
+                                     f"columns give {want!r}: the chart was edited or "
+                                     "corrupted")  # fmt: skip
+
+
+def read_errors(path, flag: str | None = None) -> pd.DataFrame:
+    """results/chart/interpolation_error.csv through the checked reader, every stated error
+    non-negative and equal to safety_factor × max_abs_error_nu_F + max_solve_error_nu_F (as
+    `interpolation_error` writes it): ParameterError naming the file, row and column."""
+    table = read_results_table(path, "chart/interpolation_error", flag=flag,
+                               columns=ERROR_COLUMNS)  # fmt: skip
+    where = f"{flag} = {str(path)!r}" if flag else str(path)
+    for i, row in enumerate(table.itertuples(index=False), start=1):
+        stated = row.safety_factor * row.max_abs_error_nu_F + row.max_solve_error_nu_F
+        negative = [c for c in ERROR_COLUMNS[3:] if getattr(row, c) < 0]
+        if negative:
+            raise ParameterError(f"{where}: row {i}, column {negative[0]!r}: "
+                                 f"{getattr(row, negative[0])!r} is negative")  # fmt: skip
+        if not math.isclose(row.stated_error_nu_F, stated, rel_tol=CONSISTENT):
+            raise ParameterError(f"{where}: row {i}, column 'stated_error_nu_F': "
+                                 f"{row.stated_error_nu_F!r}, but safety_factor × "
+                                 f"max_abs_error_nu_F + max_solve_error_nu_F = {stated!r}")
+    return table
 
 
 def arc_chart(cfg: dict, arc_deg: float) -> pd.DataFrame:

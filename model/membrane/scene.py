@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from model.core import resources
 from model.core.errors import ParameterError
 from model.core.fd import ACCURACIES, SPECTRAL, min_nodes
 from model.core.validation import require_finite, require_in_open_interval, require_positive
@@ -139,6 +140,7 @@ class Numerics:
                 f"grid {self.n1} x {self.n2}: collocation would factor a dense {unknowns}^2 "
                 f"Jacobian (at most {MAX_DENSE_UNKNOWNS} unknowns); use fewer nodes or "
                 "finite differences (accuracy 2 or 4)")
+        resources.require_membrane(self)  # the memory of a solve on this grid
         require_positive("eps", self.eps)
         require_positive("newton_tol", self.newton_tol)
         return self
