@@ -52,6 +52,10 @@ def save(fig, folder: Path, name: str) -> str:
     return f"performance/{name}.png"
 
 
+DRAWN = ("scene", "method", "seconds", "error", "resolved", "operating_point", "reference_error",
+         "platform", "cpus", "blas_threads")  # what figures.work_precision.draw reads
+
+
 def work_precision(results: Path, folder: Path) -> list[str]:
     from figures.work_precision import draw
 
@@ -71,7 +75,7 @@ def work_precision(results: Path, folder: Path) -> list[str]:
                          f"`results/work_precision/{study}.csv` (`snakemake --cores 2 "
                          f"work_precision`) exists.")  # fmt: skip
         for label, name, path in found:
-            data = read_table(path, "work_precision")
+            data = read_table(path, name, columns=DRAWN)
             image = save(draw(data), folder, f"work_precision_{study}_{len(lines)}")
             lines += [f"![work against precision, {study}, {label}]({image})", "",
                       f"*{label.capitalize()}: `{name}`, {machine(data)}.*", ""]  # fmt: skip

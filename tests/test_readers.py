@@ -46,8 +46,8 @@ def site(tmp_path) -> dict:
     """A results folder of the reference copies (the default configuration's tables), a
     notebook, a figure, the rule graph and the configuration: what the site's build reads."""
     results = tmp_path / "results"
-    shutil.copytree(REFERENCE, results, ignore=shutil.ignore_patterns("*.yaml", "stress",
-                                                                      "forensics", "chart"))
+    shutil.copytree(REFERENCE, results, ignore=shutil.ignore_patterns(
+        "*.yaml", "stress", "chart", "work_precision"))  # the timings' references hold no times
     write_json(read_table(results / "values.csv", "values"), results / "values.json")
     (results / "notebooks").mkdir()
     (results / "notebooks" / "01_capstan_experiment.ipynb").write_text(json.dumps(NOTEBOOK))
