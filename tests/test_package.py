@@ -59,7 +59,7 @@ def test_the_run_time_dependencies_leave_out_the_workflow():
 # the workflow's, the documentation's and the tests' packages: the installed model must not
 # import them (each import of one fails in the fresh environment's commands)
 NOT_RUN_TIME = ("snakemake", "sympy", "jupytext", "nbclient", "nbconvert", "ipykernel",
-                "psutil", "sphinx", "myst_nb", "pytest", "derivations")  # fmt: skip
+                "sphinx", "myst_nb", "pytest", "derivations")  # fmt: skip
 BLOCKED = ("import runpy, sys; sys.modules.update(dict.fromkeys({names})); "
            "sys.argv = ['model', *sys.argv[1:]]; runpy.run_module({module!r}, "
            "run_name='__main__', alter_sys=True)")  # fmt: skip

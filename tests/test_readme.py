@@ -66,7 +66,10 @@ def test_one_cluster_section_and_it_is_true():
 
 def test_places_for_the_python_example_and_the_guarantees():
     assert "<!-- example: use it from Python -->" in README  # tests/test_api.py holds the block
-    assert "<!-- bad input" in README and re.search(r"^## Bad input$", README, re.M)
+    guarantees = README[README.index("## Bad input"):].split("\n## ")[0]
+    for words in ("exit 2", "snakemake --configfile FILE", "memory estimate", "results/",
+                  "row and column", "NaN or inf", "snakemake --unlock"):
+        assert words in guarantees, words
 
 
 def test_links_resolve():
