@@ -17,6 +17,7 @@ import pandas as pd  # noqa: E402
 from matplotlib.backend_bases import FigureCanvasBase  # noqa: E402
 
 from model.core import config as configuration  # noqa: E402
+from model.core.columns import table_at  # noqa: E402
 from model.core.command_line import Parser  # noqa: E402
 from model.core.errors import ParameterError  # noqa: E402
 from model.core.files import read_json_object, save_figures, writable  # noqa: E402
@@ -93,7 +94,7 @@ def draw_and_save(draw, args) -> int:
         if name not in parameters or name in ("data", "scene") or not path:
             raise ParameterError(f"--table = {entry!r}: this figure reads no table {name!r}")
         tables[name] = (read_json_object(path, f"--table {name}") if path.endswith(".json")
-                        else read_results_table(path, Path(path).stem,
+                        else read_results_table(path, table_at(path),
                                                 flag=f"--table {name}"))  # fmt: skip
     if "scene" not in parameters:
         if args.config:

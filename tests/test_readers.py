@@ -252,3 +252,15 @@ def test_infer_refuses_a_corrupt_chart(case, chart_dir, tmp_path, capsys):
     lines = [line for line in err.splitlines() if "error" in line]
     assert status == 2 and len(lines) == 1 and words in lines[0], err
     assert not (tmp_path / "o.json").exists()
+
+
+def test_a_further_table_is_read_as_the_table_its_path_names():
+    """`--table summary=results/forensics/membrane_summary.csv` is checked as
+    forensics/membrane_summary, not as an undeclared ``membrane_summary``."""
+    from model.core.columns import table_at
+
+    assert table_at("results/forensics/membrane_summary.csv") == "forensics/membrane_summary"
+    assert table_at("/tmp/x/results/figure4.csv") == "figure4"
+    assert table_at("results/variants/law8/figure6.csv") == "variants/law8/figure6"
+    assert table_at("results/chart/arc90.csv") == "chart/arc90"
+    assert table_at("elsewhere/unknown.csv") == "unknown"

@@ -76,6 +76,21 @@ def column_kinds(table: str) -> dict[str, str]:
     return COLUMN_KINDS[name]
 
 
+def table_at(path) -> str:
+    """The results table a file holds, by its path's last components (results/forensics/
+    membrane_summary.csv: ``forensics/membrane_summary``; any/figure4.csv: ``figure4``): the
+    longest that `column_kinds` declares, else the file's stem (refused there)."""
+    parts = str(path).removesuffix(".csv").replace("\\", "/").split("/")
+    for n in (3, 2, 1):
+        name = "/".join(parts[-n:])
+        try:
+            column_kinds(name)
+        except ParameterError:
+            continue
+        return name
+    return parts[-1]
+
+
 def kind_of(kinds: dict[str, str], column: str) -> str:
     """The declared kind of ``column`` (a name or an fnmatch pattern of ``kinds``), else
     `NUMBER`."""
