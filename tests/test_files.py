@@ -12,6 +12,8 @@ import stat
 import subprocess
 import sys
 import textwrap
+import threading
+import time
 from pathlib import Path
 
 import pandas as pd
@@ -216,3 +218,30 @@ def test_a_long_name_is_checked_with_the_writability_check(tmp_path, capsys):
     assert cli.main(["run", "table1", "--out", str(too_long)]) == 2
     err = capsys.readouterr().err
     assert "more than the 255 this file system allows" in err and "computing" not in err
+
+
+def test_a_signal_in_the_renames_is_acted_on_after_the_last(tmp_path, monkeypatch):
+    """SIGTERM sent from another thread (as a signal reaches one of OpenBLAS's threads) after
+    the first of three renames: its handler runs once every output is the new one."""
+    paths = [tmp_path / f"k{i}.csv" for i in range(3)]
+    for path in paths:
+        path.write_text("old")
+    seen = []
+    previous = signal.signal(signal.SIGTERM,
+                             lambda signum, frame: seen.append([p.read_text() for p in paths]))
+    replace = os.replace
+
+    def replace_then_signal(src, dst):
+        replace(src, dst)
+        if Path(dst) == paths[0]:
+            sender = threading.Thread(target=os.kill, args=(os.getpid(), signal.SIGTERM))
+            sender.start()
+            sender.join()
+            time.sleep(0.05)  # the interpreter would run the handler here
+
+    monkeypatch.setattr(files.os, "replace", replace_then_signal)
+    try:
+        write_all([(p, lambda tmp: Path(tmp).write_text("new")) for p in paths])
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    assert seen == [["new"] * 3]

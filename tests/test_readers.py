@@ -260,7 +260,7 @@ def test_a_further_table_is_read_as_the_table_its_path_names():
     from model.core.columns import table_at
 
     assert table_at("results/forensics/membrane_summary.csv") == "forensics/membrane_summary"
-    assert table_at("/tmp/x/results/figure4.csv") == "figure4"
+    assert table_at("x/results/figure4.csv") == "figure4"
     assert table_at("results/variants/law8/figure6.csv") == "variants/law8/figure6"
     assert table_at("results/chart/arc90.csv") == "chart/arc90"
     assert table_at("elsewhere/unknown.csv") == "unknown"

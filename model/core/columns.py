@@ -54,7 +54,8 @@ COLUMN_KINDS = {
     "foundation_grid_study": {"figure": TEXT, "sequence": TEXT, "balance_resolved": FLAG,
                               "theta_width": NUMBER_OR_BLANK, "*_change": NUMBER_OR_BLANK,
                               "*_order": NUMBER_OR_BLANK, "*_extrapolated": NUMBER_OR_BLANK,
-                              "*_error_estimate": NUMBER_OR_BLANK},
+                              "*_error_estimate": NUMBER_OR_BLANK, "machine": TEXT,
+                              "blas_kernel": TEXT},
     "work_precision/membrane": WORK_PRECISION_TEXT,
     "work_precision/foundation": WORK_PRECISION_TEXT,
 }  # fmt: skip

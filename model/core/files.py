@@ -220,48 +220,69 @@ def write_all(writes: Iterable[tuple[str | Path, Callable[[str], None]]]) -> Non
                 _drop(tmp)
 
 
-def _rename_together(paths: list[Path], temps: list[str]) -> None:
-    """Rename ``temps`` onto ``paths``, all or none (`write_all`)."""
-    held = threading.current_thread() is threading.main_thread()
-    if held:
-        old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
-    backups: list[tuple[Path, str | None]] = []
+HELD = (signal.SIGINT, signal.SIGTERM)
+
+
+@contextlib.contextmanager
+def _signals_held():
+    """SIGINT and SIGTERM held while the block runs and acted on after it: blocked in this
+    thread, and a Python handler that would run meanwhile (the signal delivered to another of
+    the process's threads, as OpenBLAS's, and run by the interpreter here) deferred. In the
+    main thread only, where Python runs signal handlers."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    pending: list[int] = []
+    handlers = {s: signal.signal(s, lambda signum, frame: pending.append(signum)) for s in HELD}
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, set(HELD))
     try:
-        for path, tmp in zip(paths, temps, strict=True):
-            refuse_foreign(path)  # again: it may have appeared since
-            backup = None
-            if len(paths) > 1 and path.exists():
-                backup = f"{tmp}.old"
-                with _LOCK:
-                    _LIVE.add(backup)
+        yield
+    finally:
+        for s, handler in handlers.items():
+            signal.signal(s, signal.SIG_DFL if handler is None else handler)
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+        for s in pending:
+            signal.raise_signal(s)
+
+
+def _rename_together(paths: list[Path], temps: list[str]) -> None:
+    """Rename ``temps`` onto ``paths``, all or none (`write_all`), with the signals held."""
+    backups: list[tuple[Path, str | None]] = []
+    with _signals_held():
+        try:
+            for path, tmp in zip(paths, temps, strict=True):
+                refuse_foreign(path)  # again: it may have appeared since
+                backup = None
+                if len(paths) > 1 and path.exists():
+                    backup = f"{tmp}.old"
+                    with _LOCK:
+                        _LIVE.add(backup)
+                    try:
+                        os.link(path, backup)
+                    except OSError:  # a file system without hard links
+                        shutil.copyfile(path, backup)
                 try:
-                    os.link(path, backup)
-                except OSError:  # a file system without hard links
-                    shutil.copyfile(path, backup)
-            try:
-                os.replace(tmp, path)
-            except OSError:
+                    os.replace(tmp, path)
+                except OSError:
+                    if backup:
+                        _drop(backup)
+                    raise
+                backups.append((path, backup))
+        except (OSError, ParameterError) as err:
+            for path, backup in reversed(backups):
+                if backup:
+                    os.replace(backup, path)
+                else:
+                    with contextlib.suppress(FileNotFoundError):
+                        os.remove(path)
+            if isinstance(err, ParameterError):
+                raise
+            raise ParameterError(f"{path}: cannot be written ({err.strerror}); no output "
+                                 "replaced") from None  # fmt: skip
+        finally:
+            for _, backup in backups:
                 if backup:
                     _drop(backup)
-                raise
-            backups.append((path, backup))
-    except (OSError, ParameterError) as err:
-        for path, backup in reversed(backups):
-            if backup:
-                os.replace(backup, path)
-            else:
-                with contextlib.suppress(FileNotFoundError):
-                    os.remove(path)
-        if isinstance(err, ParameterError):
-            raise
-        raise ParameterError(f"{path}: cannot be written ({err.strerror}); no output "
-                             "replaced") from None  # fmt: skip
-    finally:
-        for _, backup in backups:
-            if backup:
-                _drop(backup)
-        if held:
-            signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 def atomic_write(path: str | Path, write: Callable[[str], None]) -> None:
@@ -368,10 +389,7 @@ def replace_folder(built: Path, out: Path) -> None:
     if os.path.lexists(out) and (os.path.islink(out) or not out.is_dir()):
         raise ParameterError(f"{out}: exists and is not a folder; not replaced")
     aside = out.parent / f".{out.name[:NAME_KEPT]}.old-{secrets.token_hex(4)}"
-    held = threading.current_thread() is threading.main_thread()
-    if held:
-        old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
-    try:
+    with _signals_held():
         had = out.exists()
         if had:
             os.rename(out, aside)
@@ -381,9 +399,6 @@ def replace_folder(built: Path, out: Path) -> None:
             if had:
                 os.rename(aside, out)
             raise ParameterError(f"{out}: cannot be replaced ({err.strerror})") from None
-    finally:
-        if held:
-            signal.pthread_sigmask(signal.SIG_SETMASK, old)
     shutil.rmtree(aside, ignore_errors=True)
 
 
