@@ -99,6 +99,11 @@ def commands(argv: list[str] | None) -> int:
         return guarded(run_chart, args)
     if len(args.out) != len(args.name):
         parser.error(f"{len(args.name)} products but {len(args.out)} --out files")
+    named = [os.path.realpath(out) for out in args.out]
+    if len(set(named)) < len(named):
+        twice = next(out for out, real in zip(args.out, named, strict=True)
+                     if named.count(real) > 1)  # fmt: skip
+        parser.error(f"--out = {twice!r}: the same file for two products")
     return guarded(compute_all, args)
 
 

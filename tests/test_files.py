@@ -245,3 +245,14 @@ def test_a_signal_in_the_renames_is_acted_on_after_the_last(tmp_path, monkeypatc
     finally:
         signal.signal(signal.SIGTERM, previous)
     assert seen == [["new"] * 3]
+
+
+def test_the_same_file_for_two_products_is_refused_before_any_work(tmp_path, capsys):
+    """``--out x.csv --out x.csv`` kept only the second product's table, with exit 0."""
+    out = str(tmp_path / "same.csv")
+    with pytest.raises(SystemExit) as exit_:
+        cli.main(["run", "table1", "figure3", "--out", out, "--out", out])
+    assert exit_.value.code == 2 and "the same file for two products" in capsys.readouterr().err
+    assert not Path(out).exists()
+    with pytest.raises(ParameterError, match="named twice"):
+        write_all([(out, lambda tmp: None), (tmp_path / "." / "same.csv", lambda tmp: None)])

@@ -203,8 +203,11 @@ def write_all(writes: Iterable[tuple[str | Path, Callable[[str], None]]]) -> Non
     not a regular file is refused (nothing written). An OSError is a ParameterError naming
     the path; every temporary file is removed when anything fails."""
     writes = [(Path(p), w) for p, w in writes]
+    named = [os.path.realpath(path) for path, _ in writes]
     for path, _ in writes:
         refuse_foreign(path)
+        if named.count(os.path.realpath(path)) > 1:
+            raise ParameterError(f"{path}: named twice as an output; nothing written")
     temps: list[str] = []
     with _cleanup_on_signals():
         try:
