@@ -73,9 +73,10 @@ def stage(src: Path, args, config: dict) -> None:
     substitutions(results, config)  # what docs/conf.py will read: refused here, not in Sphinx
     notebooks = sorted(Path(args.notebooks).glob("*.ipynb"))
     figures = sorted(Path(args.results).glob("*.png"))
+    forensic = sorted((Path(args.results) / "forensics").glob("*.png"))
     for path in notebooks:
         check_notebook(path)
-    for figure in figures:
+    for figure in figures + forensic:
         check_png(figure, "--results")
     for page in PAGES.glob("*.md"):
         text = page.read_text()
@@ -97,7 +98,6 @@ def stage(src: Path, args, config: dict) -> None:
     shutil.copy(args.rulegraph, src / "rulegraph.svg")
     for figure in figures:
         shutil.copy(figure, extra / "figures" / figure.name)
-    forensic = sorted((Path(args.results) / "forensics").glob("*.png"))
     if forensic:  # the forensic figures the claims link to
         (extra / "figures" / "forensics").mkdir()
     for figure in forensic:

@@ -21,6 +21,7 @@ from pathlib import Path
 import pandas as pd
 
 from model.core.files import read_table
+from model.core.results import read_results_table
 
 ROOT = Path(__file__).resolve().parents[1]
 STUDIES = ("membrane", "foundation")
@@ -75,7 +76,7 @@ def work_precision(results: Path, folder: Path) -> list[str]:
                          f"`results/work_precision/{study}.csv` (`snakemake --cores 2 "
                          f"work_precision`) exists.")  # fmt: skip
         for label, name, path in found:
-            data = read_table(path, name, columns=DRAWN)
+            data = read_results_table(path, f"work_precision/{study}", columns=DRAWN)
             image = save(draw(data), folder, f"work_precision_{study}_{len(lines)}")
             lines += [f"![work against precision, {study}, {label}]({image})", "",
                       f"*{label.capitalize()}: `{name}`, {machine(data)}.*", ""]  # fmt: skip
@@ -224,7 +225,7 @@ def stress_section(results: Path) -> list[str]:
         if not path.is_file():
             lines += [f"No `results/stress/{model}.csv`.", ""]
             continue
-        table = pd.read_csv(path, dtype=str, keep_default_na=False)
+        table = read_results_table(path, f"stress/{model}", columns=("sweep", "outcome", "value"))
         counts = table.groupby(["sweep", "outcome"]).size().unstack(fill_value=0)
         values = table.groupby("sweep")["value"].agg(lambda v: ", ".join(dict.fromkeys(v)))
         summary = pd.concat([values.rename("values"), counts.sum(axis=1).rename("scenes"),

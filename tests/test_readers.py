@@ -264,3 +264,25 @@ def test_a_further_table_is_read_as_the_table_its_path_names():
     assert table_at("results/variants/law8/figure6.csv") == "variants/law8/figure6"
     assert table_at("results/chart/arc90.csv") == "chart/arc90"
     assert table_at("elsewhere/unknown.csv") == "unknown"
+
+
+def test_the_site_checks_the_benchmark_stress_and_forensic_files_it_shows(site, capsys):
+    """The Performance page's work-precision and stress tables and the forensic figures the
+    claims link to were shown unchecked: a NaN run time, a cut stress row and a cut PNG."""
+    timings = site["results"] / "work_precision" / "membrane.csv"
+    timings.parent.mkdir()
+    text = (ROOT / "benchmarks" / "results" / "work_precision" / "membrane.csv").read_text()
+    lines = text.splitlines()
+    cells = lines[1].split(",")
+    cells[lines[0].split(",").index("seconds") + 1] = "nan"  # the scene's comma: one more
+    timings.write_text("\n".join([lines[0], ",".join(cells), *lines[2:]]) + "\n")
+    assert "column 'seconds': 'nan' is not a finite" in refused(build.main, site["argv"], capsys)
+    timings.unlink()
+    stress = site["results"] / "stress" / "membrane.csv"
+    stress.parent.mkdir()
+    stress.write_text((REFERENCE / "stress" / "membrane.csv").read_text()[:-30])
+    assert "membrane.csv: truncated" in refused(build.main, site["argv"], capsys)
+    stress.unlink()
+    (site["results"] / "forensics" / "membrane.png").write_bytes(PNG[:20])
+    assert "membrane.png': not a whole PNG" in refused(build.main, site["argv"], capsys)
+    assert not site["out"].exists()
