@@ -6,6 +6,7 @@ row and column), before any page or figure is made; a failed build leaves the pr
 as it was."""
 
 import json
+import os
 import shutil
 from pathlib import Path
 
@@ -156,6 +157,7 @@ FIGURE_CASES = {  # id: (old, new, words)
     "inf": ("0.08078229916513667", "inf", "'inf' is not a finite number"),
     "text cell": ("0.08078229916513667", "oops", "'oops' is text where the table promises"),
     "truncated": ("belt\n", "be", "truncated"),
+    "underscores": ("0.08078229916513667", "0_0_8", "'0_0_8' is text"),  # float(): 8.0
 }
 
 
@@ -286,3 +288,26 @@ def test_the_site_checks_the_benchmark_stress_and_forensic_files_it_shows(site, 
     (site["results"] / "forensics" / "membrane.png").write_bytes(PNG[:20])
     assert "membrane.png': not a whole PNG" in refused(build.main, site["argv"], capsys)
     assert not site["out"].exists()
+
+
+@pytest.mark.parametrize("source", ["fifo", "/dev/zero"])
+def test_a_figure_refuses_a_stream_or_a_device(source, tmp_path, capsys):
+    """A FIFO as the data file hung; /dev/zero ended in a MemoryError traceback."""
+    data = tmp_path / "figure4.csv"
+    if source == "fifo":
+        os.mkfifo(data)
+    else:
+        data = Path(source)
+    cfg = tmp_path / "job.json"
+    cfg.write_text(json.dumps({"membrane": {"scene": CONFIG["membrane"]["scene"]}}))
+    argv = [str(data), str(tmp_path / "f.png"), "--config", str(cfg)]
+    assert "not a regular file" in refused(lambda a: run(figure4.draw, a), argv, capsys)
+
+
+def test_a_configuration_that_never_ends_is_refused(tmp_path, capsys):
+    """/dev/zero as --config ended in a MemoryError traceback."""
+    out = tmp_path / "t.csv"
+    assert cli.main(["run", "table1", "--out", str(out), "--config", "/dev/zero"]) == 2
+    err = capsys.readouterr().err
+    assert "/dev/zero cannot be read (not a regular file)" in err and err.count("\n") == 1
+    assert not out.exists()

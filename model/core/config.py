@@ -27,6 +27,7 @@ import jsonschema
 import yaml
 
 from model.core.errors import ParameterError
+from model.core.files import read_input
 
 # The project's files the package ships (model/resources/, links to the repository's files,
 # which setuptools packages as copies): found where the package is installed.
@@ -128,13 +129,12 @@ def read(path: str | Path | None = None, text: str | None = None):
     where = "text" if text is not None else str(path)
     if text is None:
         try:
-            with open(path, encoding="utf-8") as f:
-                text = f.read()
+            text = read_input(path).decode("utf-8")
         except FileNotFoundError:
             raise ParameterError(f"configuration file {path} does not exist") from None
         except (OSError, UnicodeDecodeError) as err:
-            raise ParameterError(f"configuration file {path} cannot be read "
-                                 f"({type(err).__name__})") from None  # fmt: skip
+            why = getattr(err, "strerror", None) or type(err).__name__
+            raise ParameterError(f"configuration file {path} cannot be read ({why})") from None
     is_json = path is None or str(path).endswith(".json")
     try:
         config = parse_json(text) if is_json else parse_yaml(text)

@@ -15,6 +15,7 @@ included. JSON is written without NaN or infinity (``json_text``)."""
 from __future__ import annotations
 
 import contextlib
+import errno
 import json
 import math
 import os
@@ -31,6 +32,22 @@ import numpy as np
 import pandas as pd
 
 from model.core.errors import ParameterError
+
+MAX_INPUT_BYTES = 1 << 28  # 256 MiB: every table and configuration read is far smaller
+
+
+def read_input(path: str | Path) -> bytes:
+    """The bytes of the regular file ``path``; an OSError (its ``strerror`` saying why, as for
+    a file that cannot be read) for a FIFO or a device, which may never end or hold no size,
+    and for a file over `MAX_INPUT_BYTES`. A folder is IsADirectoryError, as ``open`` says."""
+    mode = os.stat(path).st_mode
+    if not (stat.S_ISREG(mode) or stat.S_ISDIR(mode)):
+        raise OSError(errno.EINVAL, "not a regular file")
+    with open(path, "rb") as f:
+        data = f.read(MAX_INPUT_BYTES + 1)
+    if len(data) > MAX_INPUT_BYTES:
+        raise OSError(errno.EFBIG, f"larger than {MAX_INPUT_BYTES >> 20} MiB")
+    return data
 
 
 def read_table(path: str | Path, flag: str, reader=pd.read_csv, columns=()) -> pd.DataFrame:
@@ -54,7 +71,7 @@ def read_table(path: str | Path, flag: str, reader=pd.read_csv, columns=()) -> p
 def read_json_object(path: str | Path, flag: str) -> dict:
     """The JSON object in the file ``path``; ParameterError naming ``flag`` otherwise."""
     try:
-        value = json.loads(Path(path).read_text())
+        value = json.loads(read_input(path).decode("utf-8"))
     except FileNotFoundError:
         raise ParameterError(f"{flag} = {str(path)!r}: no such file") from None
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:

@@ -32,7 +32,7 @@ from model.core.columns import (
     kind_of,
 )
 from model.core.errors import ParameterError
-from model.core.files import named
+from model.core.files import named, read_input
 
 INTEGER = re.compile(r"[-+]?\d+")
 
@@ -44,7 +44,7 @@ def read_text(path: str | Path, flag: str | None = None, what: str = "text file"
         return path.read()
     path = Path(path)
     try:
-        data = path.read_bytes()
+        data = read_input(path)
     except FileNotFoundError:
         raise ParameterError(f"{named(path, flag)}: no such file") from None
     except OSError as err:
@@ -71,6 +71,8 @@ def cell_problem(cell: str, kind: str) -> str | None:
     if cell.strip() == "":
         return "an empty cell where the table promises a number"
     try:
+        if "_" in cell:  # float() reads 0_0_8 as 8.0
+            raise ValueError
         value = float(cell)
     except ValueError:
         return f"{cell!r} is text where the table promises a number"
@@ -179,7 +181,7 @@ def check_png(path: str | Path, flag: str | None = None) -> Path:
     """``path`` if it is a whole PNG (its signature first, its IEND chunk last); ParameterError
     naming it otherwise (a figure cut short by a full disk or a killed job)."""
     try:
-        data = Path(path).read_bytes()
+        data = read_input(path)
     except OSError as err:
         raise ParameterError(f"{named(path, flag)}: cannot be read ({err.strerror})") from None
     if not (data.startswith(PNG_SIGNATURE) and data.endswith(PNG_END)):
