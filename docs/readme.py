@@ -15,8 +15,6 @@ import re
 import sys
 from pathlib import Path
 
-import pandas as pd
-
 from docs.claims import outcomes
 from docs.values import Results
 from model.core.command_line import Parser
@@ -49,15 +47,11 @@ class Reference(Results):
     its first column, as the workflow's values_json rule writes it."""
 
     def values(self) -> dict[str, dict]:
-        if "values.json" not in self._cache:
-            path = self.root / "values.json"
-            if path.is_file():
-                self._cache["values.json"] = json.loads(path.read_text())
-            else:
-                table = pd.read_csv(self.root / "values.csv")
-                self._cache["values.json"] = json.loads(
-                    table.set_index(table.columns[0]).to_json(orient="index"))
-        return self._cache["values.json"]
+        if "values.json" not in self._cache and not (self.root / "values.json").is_file():
+            table = self.table("values")  # checked, as every table of results/
+            self._cache["values.json"] = json.loads(
+                table.set_index(table.columns[0]).to_json(orient="index"))
+        return super().values()
 
 
 def verdict_table(results: Results) -> str:

@@ -311,3 +311,26 @@ def test_a_configuration_that_never_ends_is_refused(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "/dev/zero cannot be read (not a regular file)" in err and err.count("\n") == 1
     assert not out.exists()
+
+
+def test_a_nan_in_a_job_configuration_is_refused_naming_its_key(tmp_path, capsys):
+    """A NaN tau0 in results/config/<job>.json reached Figure 4's title with exit 0."""
+    data = tmp_path / "figure4.csv"
+    shutil.copy(REFERENCE / "figure4.csv", data)
+    cfg = tmp_path / "job.json"
+    cfg.write_text(json.dumps({"membrane": {"scene": {**CONFIG["membrane"]["scene"],
+                                                      "tau0": float("nan")}}}))  # fmt: skip
+    argv = [str(data), str(tmp_path / "f.png"), "--config", str(cfg)]
+    err = refused(lambda a: run(figure4.draw, a), argv, capsys)
+    assert "membrane.scene.tau0 is not a finite number" in err
+
+
+def test_the_readme_table_is_not_made_from_a_nan(tmp_path, capsys):
+    """`python -m docs.readme` ended in a TypeError traceback on a NaN in values.csv."""
+    from docs import readme
+
+    shutil.copytree(REFERENCE, tmp_path / "ref", ignore=shutil.ignore_patterns("*.yaml"))
+    set_cell(tmp_path / "ref" / "values.csv", 1, 1, "nan")
+    shutil.copy(ROOT / "README.md", tmp_path / "README.md")
+    argv = ["--results", str(tmp_path / "ref"), "--readme", str(tmp_path / "README.md")]
+    assert "column 'value': 'nan' is not a finite" in refused(readme.main, argv, capsys)

@@ -69,7 +69,8 @@ def read_table(path: str | Path, flag: str, reader=pd.read_csv, columns=()) -> p
 
 
 def read_json_object(path: str | Path, flag: str) -> dict:
-    """The JSON object in the file ``path``; ParameterError naming ``flag`` otherwise."""
+    """The JSON object in the file ``path``, every number in it finite; ParameterError naming
+    ``flag`` (and the key of a NaN or an infinity) otherwise."""
     try:
         value = json.loads(read_input(path).decode("utf-8"))
     except FileNotFoundError:
@@ -79,6 +80,9 @@ def read_json_object(path: str | Path, flag: str) -> dict:
             from None  # fmt: skip
     if not isinstance(value, dict):
         raise ParameterError(f"{flag} = {str(path)!r}: not a JSON object")
+    bad = first_non_finite(value)
+    if bad:
+        raise ParameterError(f"{flag} = {str(path)!r}: {bad} is not a finite number")
     return value
 
 
