@@ -45,6 +45,10 @@ BAD_YAML = {  # id: (the edit of config/config.yaml, the words of the one line)
                             "foundation.fields_dir = 'x/{0}': a path template holds {figure}"),
     "fields_dir brace": (("fields_dir: null", "fields_dir: 'x/{figure'"),
                          "a path template holds {figure} only"),
+    "fields_dir attribute": (("fields_dir: null", "fields_dir: 'x/{figure.__class__}'"),
+                             "a path template holds {figure} only"),
+    "fields_dir format spec": (("fields_dir: null", "fields_dir: 'x/{figure!r:>99999999}'"),
+                               "a path template holds {figure} only"),
 }  # fmt: skip
 
 

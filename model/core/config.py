@@ -10,14 +10,16 @@ One reading of a configuration file (`read`), for ``python -m model`` and the wo
 1.2 (its core schema: ``1e-11`` is a number, ``yes`` and ``1:03`` are text), and a plain value
 that YAML 1.1 would read otherwise (``1:03`` as 63, ``yes``/``no``/``on``/``off`` as booleans,
 ``0777`` as octal, ``1_000``, a date) is refused, naming its line, rather than read either way
-in silence. A key given twice in one mapping, an anchor or alias, and nesting deeper than
-`MAX_DEPTH` are refused too."""
+in silence. A key given twice in one mapping, nesting deeper than `MAX_DEPTH` and more than
+`MAX_ITEMS` values (anchors and aliases, which config/config.yaml uses, expanded) are refused
+too."""
 
 from __future__ import annotations
 
 import json
 import math
 import re
+import string
 from collections.abc import Hashable
 from functools import cache
 from importlib.resources import files
@@ -83,16 +85,20 @@ TEMPLATES = {"foundation.fields_dir": {"figure": "figure8"}}  # path template ->
 
 def check_templates(config: dict) -> None:
     """ParameterError naming a path template of `TEMPLATES` that holds another field than its
-    own (``x/{0}``, ``x/{name}``) or an unmatched brace."""
+    own (``x/{0}``, ``x/{name}``), an attribute, index, conversion or format spec of its own
+    (``{figure.__class__}``, ``{figure!r:>9}``) or an unmatched brace."""
     for dotted, fields in TEMPLATES.items():
         section, _, key = dotted.partition(".")
         value = config.get(section, {}).get(key) if isinstance(config.get(section), dict) \
             else None  # fmt: skip
         if not isinstance(value, str):
             continue
-        try:
-            value.format(**fields)
-        except (IndexError, KeyError, ValueError, AttributeError):
+        try:  # parsed, never formatted: {figure.__class__} or {figure:>99999999} refused
+            parts = list(string.Formatter().parse(value))
+            if any(name is not None and (name not in fields or spec or conversion)
+                   for _, name, spec, conversion in parts):
+                raise ValueError
+        except ValueError:
             names = ", ".join(f"{{{f}}}" for f in fields)
             raise ParameterError(f"{dotted} = {value!r}: a path template holds {names} only "
                                  "(write a brace as {{ or }})") from None
