@@ -162,7 +162,8 @@ def build(args, config: dict, pages: dict, tmp: Path) -> int:
     env = {**os.environ, "SITE_SETTINGS": str(src / "_settings.json")}
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    built = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name[:40]}.build-"))
+    building = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name[:40]}.build-"))
+    built = building / "site"  # myst-nb writes jupyter_execute/ beside it: in ``building``
     command = [sys.executable, "-m", "sphinx", "-b", "html", "-q", "-W", "--keep-going",
                "-c", str(ROOT / "docs"), "-d", str(tmp / "doctrees"), str(src),
                str(built)]  # fmt: skip
@@ -177,7 +178,7 @@ def build(args, config: dict, pages: dict, tmp: Path) -> int:
             replace_folder(built, out)
         return status
     finally:
-        shutil.rmtree(built, ignore_errors=True)
+        shutil.rmtree(building, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -119,6 +119,9 @@ def test_every_page_is_there_and_its_links_resolve(site):
             assert path.is_file(), f"{name}: broken link {href}"
             if anchor and path.suffix == ".html":
                 assert anchor in Page(path).ids, f"{name}: no anchor for {href}"
+    leftovers = [p.name for p in site.parent.iterdir() if p.name == "jupyter_execute"
+                 or p.name.startswith(f".{site.name}.")]  # the build's own folders
+    assert not leftovers, leftovers
 
 
 @pytest.mark.slow
