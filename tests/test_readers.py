@@ -114,13 +114,15 @@ def test_the_site_refuses_a_truncated_table_figure_or_notebook(site, capsys):
 
 
 class FakeSphinx:
-    """Stands in for Sphinx's process: writes a page into the output folder, exits
-    ``status``."""
+    """Stands in for Sphinx's process: writes a page into the output folder and myst-nb's
+    jupyter_execute/ beside it, exits ``status``."""
 
     status = 1
 
     def __init__(self, command, env=None):
         self.out = Path(command[-1])
+        self.out.mkdir(parents=True, exist_ok=True)
+        (self.out.parent / "jupyter_execute").mkdir(exist_ok=True)
         (self.out / "index.html").write_text("new site")
         (self.out / ".buildinfo").write_text("")
 
