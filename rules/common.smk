@@ -108,13 +108,18 @@ def executes(argv):
 def refresh_job_configs(job_configs, cfg):
     """Rewrite every results/config/<job>.json (and results/config.json) that exists but holds
     another configuration than the job would read now, when this invocation executes jobs
-    (`executes`; a dry run writes nothing): its jobs then rerun on its newer date, whether or
-    not .snakemake/metadata remembers the parameters it was written with (a checkout holding
-    results/ without it, a metadata folder removed)."""
-    if not executes(sys.argv):
-        return
+    (`executes`): its jobs then rerun on its newer date, whether or not .snakemake/metadata
+    remembers the parameters it was written with (a checkout holding results/ without it, a
+    metadata folder removed). A dry run writes nothing, and names those files on standard
+    error, since its plan cannot show the reruns they will cause."""
     files = {f"results/config/{job}.json": job_config_text(c) for job, c in job_configs.items()}
     files["results/config.json"] = workflow_config_text(cfg)
-    for path, text in files.items():
-        if Path(path).is_file() and Path(path).read_text() != text + "\n":
-            write_text(text + "\n", path)
+    stale = [path for path, text in files.items()
+             if Path(path).is_file() and Path(path).read_text() != text + "\n"]
+    if not executes(sys.argv):
+        for path in stale if workflow.is_main_process else ():
+            print(f"{path} holds another configuration than its jobs read now: a run rewrites "
+                  "it and reruns them", file=sys.stderr)
+        return
+    for path in stale:
+        write_text(files[path] + "\n", path)
