@@ -114,3 +114,21 @@ def test_the_estimate_holds_above_the_measured_peak(kind, grid):
         estimate = resources.foundation_bytes(shape, num.n_x_contact, num.n_theta_contact,
                                               num.x_symmetric)  # fmt: skip
     assert peak <= estimate <= 4 * peak, (peak / 2**20, estimate / 2**20)
+
+
+def test_the_forensic_study_refuses_a_huge_grid_before_any_solve(monkeypatch):
+    """A uniform grid of 30000 θ-intervals was refused after most of the study's solves, under
+    the hint of foundation.numerics, a key that does not set it."""
+    from model.core.errors import ParameterError
+    from model.foundation import forensics
+
+    cfg = copy.deepcopy(CFG)
+    cfg["forensics"]["foundation"]["uniform_grids"] = [[4, 30000]]
+    solved = []
+    monkeypatch.setattr(forensics, "solve_scene", lambda *args: solved.append(args))
+    monkeypatch.setattr(forensics, "figure_solve", lambda *args: solved.append(args))
+    with pytest.raises(ParameterError, match=r"forensics\.foundation\.uniform_grids: the "
+                                             r"uniform_4x30000 grid .* use fewer nodes "
+                                             r"\(forensics\.foundation\.uniform_grids\)"):
+        forensics.foundation_table(cfg)
+    assert not solved

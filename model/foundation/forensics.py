@@ -43,6 +43,7 @@ from types import SimpleNamespace
 import numpy as np
 import pandas as pd
 
+from model.core import resources
 from model.core.errors import ParameterError
 from model.core.parallel import run_all
 from model.core.theta_grid import theta_grid
@@ -184,18 +185,38 @@ def _task(cfg_json: str, family: str) -> list[dict]:
             sol = solve_scene(scene, printed)
             rows += _rows("limiting_printed", a0, {k: measures(sol)[k] for k in MEASURES}, sol)
         return rows
-    sweep = scenes(cfg, "figure9")
-    if family.startswith("study_"):
-        num = numerics(cfg, "figure9", **study_grids(cfg)[family])
-        sweep = study_scenes(cfg)
-    else:
-        n_x, n_theta = (int(v) for v in family.removeprefix("uniform_").split("x"))
-        num = numerics(cfg, "figure9", n_x_contact=n_x, n_theta_contact=n_theta, n_r=None,
-                       theta_width=None, foundation_stretch=(1.0, 1.0))  # fmt: skip
+    num, sweep, _ = family_grid(cfg, family)
     for a0, scene in sweep:
         sol = solve_scene(scene, num)
         rows += _rows(family, a0, {k: measures(sol)[k] for k in GRID_MEASURES}, sol)
     return rows
+
+
+def family_grid(cfg: dict, family: str) -> tuple:
+    """(numerics, the a₀ sweep solved on them, the configuration key that sets the grid) of a
+    task family of `families`."""
+    if family == "figure":
+        return numerics(cfg, "figure9"), scenes(cfg, "figure9"), "foundation.numerics"
+    if family.startswith("study_"):
+        return (numerics(cfg, "figure9", **study_grids(cfg)[family]), study_scenes(cfg),
+                "foundation.grid_study")  # fmt: skip
+    n_x, n_theta = (int(v) for v in family.removeprefix("uniform_").split("x"))
+    num = numerics(cfg, "figure9", n_x_contact=n_x, n_theta_contact=n_theta, n_r=None,
+                   theta_width=None, foundation_stretch=(1.0, 1.0))  # fmt: skip
+    return num, scenes(cfg, "figure9"), "forensics.foundation.uniform_grids"
+
+
+def require_memory(cfg: dict) -> None:
+    """Every grid of the study estimated before any is solved (`model.core.resources`): one
+    that does not fit is refused, naming its family and the key that sets it."""
+    for family in families(cfg):
+        num, sweep, key = family_grid(cfg, family)
+        for _, scene in sweep:
+            shape = numerics_shape(scene, num)
+            resources.require(f"{key}: the {family} grid {' x '.join(map(str, shape))}",
+                              resources.foundation_bytes(shape, num.n_x_contact,
+                                                         num.n_theta_contact, num.x_symmetric),
+                              f"use fewer nodes ({key})")  # fmt: skip
 
 
 def families(cfg: dict) -> list[str]:
@@ -227,6 +248,7 @@ def grid_kind(reading: str) -> str:
 def _study(cfg_json: str) -> pd.DataFrame:
     """Every row, the costliest tasks run first, the rows in the order of the configuration."""
     cfg = json.loads(cfg_json)
+    require_memory(cfg)
     todo = families(cfg)
     results = dict(zip(todo, run_all(_task, [(cfg_json, f) for f in todo]), strict=True))
     shown = ["figure", *study_grids(cfg), *(f for f in todo if f.startswith("uniform_"))]
