@@ -41,6 +41,7 @@ from model.core import config as configuration
 from model.core.command_line import Parser
 from model.core.errors import ConvergenceError, InadmissibleScene, ParameterError
 from model.core.files import csv_writer, read_table, writable, write_all, write_csv, write_json
+from model.core.preflight import require_memory
 from model.core.products import DESCRIPTIONS, compute
 
 EXIT = {ParameterError: 2, InadmissibleScene: 3, ConvergenceError: 4}
@@ -141,6 +142,7 @@ def compute_all(args) -> int:
         config = configuration.load(text=args.config_json)
     else:
         config = configuration.load(args.config)
+    require_memory(args.name, config)  # every product's grids, before any is computed
     tables = []
     for name in args.name:
         start = time.perf_counter()

@@ -132,3 +132,16 @@ def test_the_forensic_study_refuses_a_huge_grid_before_any_solve(monkeypatch):
                                              r"\(forensics\.foundation\.uniform_grids\)"):
         forensics.foundation_table(cfg)
     assert not solved
+
+
+def test_every_product_of_a_command_is_estimated_before_the_first_is_computed(capsys):
+    """``run figure6 figure8`` with a Figure 8 grid that does not fit solved Figure 6 whole,
+    then refused Figure 8."""
+    cfg = copy.deepcopy({k: CFG[k] for k in ("membrane", "foundation")})
+    cfg["foundation"]["numerics"]["n_theta_contact"] = 30000
+    out = [str(ROOT / "results" / f"unwritten{i}.csv") for i in (1, 2)]
+    status = cli.main(["run", "figure6", "figure8", "--config-json", json.dumps(cfg),
+                       "--out", out[0], "--out", out[1]])  # fmt: skip
+    err = capsys.readouterr().err
+    assert status == 2 and "n_theta_contact 30000" in err and err.count("\n") == 1, err
+    assert "computing figure6" not in err
