@@ -31,7 +31,8 @@ from model.core import config as configuration
 from model.core.command_line import Parser
 from model.core.convergence import observed_order, richardson_limit
 from model.core.errors import ParameterError
-from model.core.files import read_table, write_csv
+from model.core.files import write_csv
+from model.core.inputs import read_table
 from model.foundation.products import grid_study
 
 ORDER_OF = ("displacement_l2", "shear_l2", "stress_l2", "displacement_l2_band", "shear_l2_band",

@@ -33,7 +33,8 @@ from docs.prose import substitutions
 from docs.values import Results
 from model.core.command_line import Parser
 from model.core.errors import ParameterError
-from model.core.files import read_json_object, replace_folder, writable
+from model.core.files import replace_folder, writable
+from model.core.inputs import read_json_object
 from model.core.results import check_png
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from model.core.files import read_table
+from model.core.inputs import read_table
 from model.core.results import read_results_table
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -24,7 +24,8 @@ from docs.prose import substitutions
 from docs.values import Results
 from model.core.command_line import Parser
 from model.core.errors import ParameterError
-from model.core.files import read_json_object, writable
+from model.core.files import writable
+from model.core.inputs import read_json_object
 
 SUBSTITUTION = re.compile(r"\{\{\s*(\w+)\s*\}\}")
 GLUE_TEXT = re.compile(r"\{glue:text\}`([^`:]+)(?::([^`]+))?`")

@@ -20,8 +20,9 @@ from model.core import config as configuration  # noqa: E402
 from model.core.columns import table_at  # noqa: E402
 from model.core.command_line import Parser  # noqa: E402
 from model.core.errors import ParameterError  # noqa: E402
-from model.core.files import read_json_object, save_figures, writable  # noqa: E402
+from model.core.files import save_figures, writable  # noqa: E402
 from model.core.grid_error import grid_errors  # noqa: E402
+from model.core.inputs import read_json_object  # noqa: E402
 from model.core.results import read_results_table  # noqa: E402
 
 plt.rcParams.update(

@@ -40,7 +40,8 @@ from pathlib import Path
 from model.core import config as configuration
 from model.core.command_line import Parser
 from model.core.errors import ConvergenceError, InadmissibleScene, ParameterError
-from model.core.files import csv_writer, read_table, writable, write_all, write_csv, write_json
+from model.core.files import csv_writer, writable, write_all, write_csv, write_json
+from model.core.inputs import read_table
 from model.core.preflight import require_memory
 from model.core.products import DESCRIPTIONS, compute
 

@@ -24,7 +24,8 @@ sys.path.insert(0, str(ROOT))
 from docs.notebook import ENV  # noqa: E402
 from model.core.command_line import Parser  # noqa: E402
 from model.core.errors import ParameterError  # noqa: E402
-from model.core.files import atomic_write, read_json_object, writable  # noqa: E402
+from model.core.files import atomic_write, writable  # noqa: E402
+from model.core.inputs import read_json_object  # noqa: E402
 
 
 def execute(path: str | Path, timeout: int = 600, config_json: str | None = None):

@@ -17,7 +17,8 @@ from docs import build
 from figures import figure4
 from figures.common import run
 from model import __main__ as cli
-from model.core.files import read_table, write_json
+from model.core.files import write_json
+from model.core.inputs import read_table
 
 ROOT = Path(__file__).parents[1]
 REFERENCE = ROOT / "tests" / "reference"

@@ -29,7 +29,7 @@ import jsonschema
 import yaml
 
 from model.core.errors import ParameterError
-from model.core.files import read_input
+from model.core.inputs import read_input
 
 # The project's files the package ships (model/resources/, links to the repository's files,
 # which setuptools packages as copies): found where the package is installed.

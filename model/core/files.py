@@ -1,7 +1,6 @@
-"""The files the command lines read and write (`model.__main__`, the figure scripts, the site,
-the benchmarks), so that a bad path is one `ParameterError` naming it (exit 2) and not a
-traceback after minutes of solves. ``read_table`` reads an input table (a user's, a data
-file); the tables of results/ are read by the checked reader, `model.core.results`.
+"""The files the command lines write (`model.__main__`, the figure scripts, the site, the
+benchmarks), so that a bad path is one `ParameterError` naming it (exit 2) and not a
+traceback after minutes of solves; what they read: `model.core.inputs`.
 
 Every file is written to a temporary file beside its target and renamed onto it
 (``atomic_write``), so a reader never sees a partial file; the temporary file is removed when
@@ -15,9 +14,7 @@ included. JSON is written without NaN or infinity (``json_text``)."""
 from __future__ import annotations
 
 import contextlib
-import errno
 import json
-import math
 import os
 import secrets
 import shutil
@@ -32,67 +29,7 @@ import numpy as np
 import pandas as pd
 
 from model.core.errors import ParameterError
-
-MAX_INPUT_BYTES = 1 << 28  # 256 MiB: every table and configuration read is far smaller
-
-
-def read_input(path: str | Path) -> bytes:
-    """The bytes of the regular file ``path``; an OSError (its ``strerror`` saying why, as for
-    a file that cannot be read) for a FIFO or a device, which may never end or hold no size,
-    and for a file over `MAX_INPUT_BYTES`. A folder is IsADirectoryError, as ``open`` says."""
-    mode = os.stat(path).st_mode
-    if not (stat.S_ISREG(mode) or stat.S_ISDIR(mode)):
-        raise OSError(errno.EINVAL, "not a regular file")
-    with open(path, "rb") as f:
-        data = f.read(MAX_INPUT_BYTES + 1)
-    if len(data) > MAX_INPUT_BYTES:
-        raise OSError(errno.EFBIG, f"larger than {MAX_INPUT_BYTES >> 20} MiB")
-    return data
-
-
-def read_table(path: str | Path, flag: str, reader=pd.read_csv, columns=()) -> pd.DataFrame:
-    """The CSV at ``path`` read by ``reader``; ParameterError naming ``flag`` if it is missing,
-    unreadable, not a table, without rows, or without one of ``columns``."""
-    try:
-        table = reader(path)
-    except FileNotFoundError:
-        raise ParameterError(f"{flag} = {str(path)!r}: no such file") from None
-    except (OSError, UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as err:
-        raise ParameterError(f"{flag} = {str(path)!r}: not a CSV table ({type(err).__name__})") \
-            from None  # fmt: skip
-    if table.empty:
-        raise ParameterError(f"{flag} = {str(path)!r}: no rows")
-    missing = [c for c in columns if c not in table.columns]
-    if missing:
-        raise ParameterError(f"{flag} = {str(path)!r}: no column {', '.join(missing)}")
-    return table
-
-
-def read_json_object(path: str | Path, flag: str) -> dict:
-    """The JSON object in the file ``path``, every number in it finite; ParameterError naming
-    ``flag`` (and the key of a NaN or an infinity) otherwise."""
-    try:
-        value = json.loads(read_input(path).decode("utf-8"))
-    except FileNotFoundError:
-        raise ParameterError(f"{flag} = {str(path)!r}: no such file") from None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-        raise ParameterError(f"{flag} = {str(path)!r}: not JSON ({type(err).__name__})") \
-            from None  # fmt: skip
-    if not isinstance(value, dict):
-        raise ParameterError(f"{flag} = {str(path)!r}: not a JSON object")
-    bad = first_non_finite(value)
-    if bad:
-        raise ParameterError(f"{flag} = {str(path)!r}: {bad} is not a finite number")
-    return value
-
-
-def named(path, flag: str | None) -> str:
-    """``path`` (or a text stream) as a message names it, after its ``flag`` if one."""
-    path = "<text>" if hasattr(path, "read") else str(path)
-    return f"{flag} = {path!r}" if flag else path
-
-
-# --- writing --------------------------------------------------------------------------------
+from model.core.inputs import first_non_finite, named
 
 TEMP_SUFFIX = ".tmp"
 NAME_KEPT = 40  # characters of the target's name kept in its temporary file's name
@@ -340,23 +277,6 @@ def json_text(value, where: str) -> str:
     except ValueError:
         raise ParameterError(f"{where}: {first_non_finite(value)} is not a finite number; "
                              "nothing written") from None  # fmt: skip
-
-
-def first_non_finite(value, at: str = "") -> str:
-    """The path (a.b[2]) of the first NaN or infinity in ``value``."""
-    if isinstance(value, dict):
-        for k, v in value.items():
-            found = first_non_finite(v, f"{at}.{k}" if at else str(k))
-            if found:
-                return found
-    elif isinstance(value, list | tuple):
-        for i, v in enumerate(value):
-            found = first_non_finite(v, f"{at}[{i}]")
-            if found:
-                return found
-    elif isinstance(value, float) and not math.isfinite(value):
-        return at or "the value"
-    return ""
 
 
 def write_json_object(value, path: str | Path) -> None:

@@ -32,7 +32,7 @@ from model.core.columns import (
     kind_of,
 )
 from model.core.errors import ParameterError
-from model.core.files import named, read_input
+from model.core.inputs import named, read_input
 
 INTEGER = re.compile(r"[-+]?\d+")
 
