@@ -21,35 +21,35 @@ default-resources:
 set-resources:
   benchmarks: {runtime: 60, mem_mb: 1000}  # not measured: the profile's value kept
   chart: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
-  chart_chunk: {runtime: 5, mem_mb: 600}  # not measured: the profile's value kept
-  chart_error: {runtime: 5, mem_mb: 600}  # not measured: the profile's value kept
-  chart_figure: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
-  chart_merge: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
+  chart_chunk: {runtime: 5, mem_mb: 600}  # measured: 12 jobs, longest 5.2 s, max_rss 213 MB
+  chart_error: {runtime: 5, mem_mb: 600}  # measured: 1 jobs, longest 3.5 s, max_rss 239 MB
+  chart_figure: {runtime: 5, mem_mb: 600}  # measured: 1 jobs, longest 5.8 s, max_rss 203 MB
+  chart_merge: {runtime: 5, mem_mb: 500}  # measured: 2 jobs, longest 1.6 s, max_rss 135 MB
   codegen: {runtime: 10, mem_mb: 2000}  # not measured: the profile's value kept
   docs: {runtime: 10, mem_mb: 2000}  # not measured: the profile's value kept
-  experiment_data: {runtime: 5, mem_mb: 500}  # measured: 3 jobs, longest 22.9 s, max_rss 122 MB
-  figures_2_1: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 63.6 s, max_rss 132 MB
-  figures_2_3: {runtime: 6, mem_mb: 500}  # measured: 1 jobs, longest 100.3 s, max_rss 152 MB
-  figures_2_3_variants: {runtime: 13, mem_mb: 500}  # measured: 1 jobs, longest 240.6 s, max_rss 154 MB
-  figures_3_3: {runtime: 7, mem_mb: 500}  # measured: 1 jobs, longest 120.8 s, max_rss 153 MB
-  figures_forensics: {runtime: 60, mem_mb: 1000}  # not measured: the profile's value kept
-  figures_work_precision: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 18.7 s, max_rss 162 MB
+  experiment_data: {runtime: 5, mem_mb: 500}  # measured: 3 jobs, longest 1.6 s, max_rss 131 MB
+  figures_2_1: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 4.6 s, max_rss 153 MB
+  figures_2_3: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 6.4 s, max_rss 166 MB
+  figures_2_3_variants: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 12.1 s, max_rss 172 MB
+  figures_3_3: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 10.5 s, max_rss 186 MB
+  figures_forensics: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 7.5 s, max_rss 188 MB
+  figures_work_precision: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
   forensics: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
-  forensics_data: {runtime: 5, mem_mb: 1800}  # not measured: the profile's value kept
-  foundation_data: {runtime: 15, mem_mb: 900}  # measured: 1 jobs, longest 281.4 s, max_rss 342 MB
-  foundation_data_a0: {runtime: 29, mem_mb: 1100}  # measured: 1 jobs, longest 570.9 s, max_rss 439 MB
-  foundation_grid_study: {runtime: 10, mem_mb: 4100}  # not measured: the profile's value kept
-  foundation_grid_study_figure: {runtime: 60, mem_mb: 1000}  # not measured: the profile's value kept
-  job_config: {runtime: 5, mem_mb: 500}  # measured: 36 jobs, longest 1.9 s, max_rss 25 MB
-  membrane_curvature_data: {runtime: 6, mem_mb: 600}  # measured: 1 jobs, longest 110.8 s, max_rss 207 MB
-  membrane_curvature_data_law8: {runtime: 8, mem_mb: 500}  # measured: 1 jobs, longest 145.4 s, max_rss 136 MB
-  membrane_curvature_data_printed: {runtime: 6, mem_mb: 600}  # measured: 1 jobs, longest 119.9 s, max_rss 206 MB
-  membrane_data: {runtime: 5, mem_mb: 600}  # measured: 10 jobs, longest 86.4 s, max_rss 217 MB
-  notebook: {runtime: 5, mem_mb: 700}  # measured: 3 jobs, longest 34.4 s, max_rss 252 MB
-  notebook_reader_copy: {runtime: 5, mem_mb: 1000}  # not measured: the profile's value kept
+  forensics_data: {runtime: 12, mem_mb: 2700}  # measured: 2 jobs, longest 228.3 s, max_rss 1058 MB
+  foundation_data: {runtime: 5, mem_mb: 900}  # measured: 1 jobs, longest 17.6 s, max_rss 354 MB
+  foundation_data_a0: {runtime: 5, mem_mb: 1000}  # measured: 1 jobs, longest 37.0 s, max_rss 380 MB
+  foundation_grid_study: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 1.2 s, max_rss 130 MB
+  foundation_grid_study_figure: {runtime: 5, mem_mb: 2500}  # measured: 3 jobs, longest 84.2 s, max_rss 980 MB
+  job_config: {runtime: 5, mem_mb: 500}  # measured: 33 jobs, longest 2.1 s, max_rss 78 MB
+  membrane_curvature_data: {runtime: 5, mem_mb: 600}  # measured: 1 jobs, longest 10.7 s, max_rss 216 MB
+  membrane_curvature_data_law8: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 15.7 s, max_rss 148 MB
+  membrane_curvature_data_printed: {runtime: 5, mem_mb: 600}  # measured: 1 jobs, longest 10.3 s, max_rss 228 MB
+  membrane_data: {runtime: 5, mem_mb: 800}  # measured: 10 jobs, longest 8.2 s, max_rss 317 MB
+  notebook: {runtime: 5, mem_mb: 1400}  # measured: 5 jobs, longest 20.9 s, max_rss 544 MB
+  notebook_reader_copy: {runtime: 5, mem_mb: 500}  # measured: 5 jobs, longest 2.2 s, max_rss 104 MB
   rulegraph: {runtime: 5, mem_mb: 1000}  # not measured: the profile's value kept
   stress: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
-  stress_data: {runtime: 5, mem_mb: 1800}  # not measured: the profile's value kept
-  values_json: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 10.9 s, max_rss 78 MB
-  work_precision_data: {runtime: 52, mem_mb: 3000}  # measured: 2 jobs, longest 1026.2 s, max_rss 1160 MB
-  workflow_config: {runtime: 5, mem_mb: 500}  # not measured: the profile's value kept
+  stress_data: {runtime: 5, mem_mb: 2500}  # measured: 2 jobs, longest 60.3 s, max_rss 988 MB
+  values_json: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 0.7 s, max_rss 76 MB
+  work_precision_data: {runtime: 52, mem_mb: 3000}  # not measured: the profile's value kept
+  workflow_config: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 0.6 s, max_rss 78 MB
