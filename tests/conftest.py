@@ -1,4 +1,4 @@
-"""Shared by the test modules: every product made once per test session, by the workflow.
+"""Shared by the test modules: every product made once per pytest run, by the workflow.
 
 - ``product_table``: the data products of the default configuration, read from this
   repository's results/ (`workflow_files`) after one Snakemake run on both cores makes the
@@ -50,13 +50,13 @@ def pytest_configure(config):
 
 
 def shared_dir(tmp_path_factory) -> Path:
-    """A folder of this test session shared by its xdist workers."""
+    """A folder of this pytest run shared by its xdist workers."""
     base = tmp_path_factory.getbasetemp()
     return base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
 
 
 def once(tmp_path_factory, name: str, build) -> str:
-    """``build()`` (returning "ok" or what failed) run once per test session whatever the
+    """``build()`` (returning "ok" or what failed) run once per pytest run whatever the
     number of workers; its result."""
     shared = shared_dir(tmp_path_factory)
     done = shared / f"{name}.done"

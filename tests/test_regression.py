@@ -1,7 +1,7 @@
 """Regression of every data file the workflow makes against its committed reference copy.
 
 Each product of model.core.products.PRODUCTS, as the workflow makes it on the default
-configuration (results/NAME.csv: one Snakemake run per test session makes every product the
+configuration (results/NAME.csv: one Snakemake run per pytest run makes every product the
 selected tests read, or finds it up to date; tests/conftest.py), is compared column by column
 with tests/reference/NAME.csv, with the tolerances stated (and
 justified) in tests/reference/tolerances.yaml. In a text column, a cell that is a number in

@@ -46,7 +46,7 @@ needs_chromium = pytest.mark.skipif(
 @pytest.fixture(scope="module")
 def workdir(small_workflow) -> Path:
     """A scratch repository whose workflow and site were built on the small configuration
-    (tests/conftest.py: built once per test session)."""
+    (tests/conftest.py: built once per pytest run)."""
     return small_workflow
 
 
