@@ -130,6 +130,7 @@ for _rule, _jobs in DRAWINGS.items():
             f"logs/figures/{_rule}.log",
         benchmark:
             f"logs/benchmarks/{_rule}/{_rule}.tsv"
+        priority: PRIORITY["variants" if _rule.endswith("_variants") else "paper"]
         localrule: True  # seconds, on the submitting node
         conda:
             "envs/paper.yaml"

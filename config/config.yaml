@@ -123,10 +123,10 @@ forensics:
     uniform_grids: [[10, 30], [20, 60]]   # [n_x_contact, n_theta_contact] of the uniform
                           # second-order grid (theta_width null, foundation_stretch [1, 1],
                           # n_r from the x-spacing): the paper's "modestly fine grid", two sizes
-    study_a0: [0.25, 0.75]  # the ends of figure9's sweep (thickest, thinnest), solved on each
-                          # grid of foundation.grid_study for Figures 9-10: the sign of each
-                          # trend with thickness on every grid (11 grids; the whole sweep
-                          # would take 5.5 times as long)
+    grid_study_table: null  # the grid study's table (set by the rules), whose scenes for
+                          # Figures 9-10 are the ends of figure9's sweep (thickest, thinnest):
+                          # their solves on its grids are read, not solved again (null: solved
+                          # here), for the sign of each trend with thickness on every grid
 
 # Section 3.3: shell-membrane on the elastic foundation with static friction; Figures 8-10
 # Paper's values; model/foundation/.
@@ -173,9 +173,9 @@ foundation:
     balance_rtol: 0.01    # refuse a grid on which the shell's edge forces differ from the
                           # traction passed to the foundation plus the limiting zone's share by
                           # more than this fraction of them (figure grid: 0.13-0.40 %, errata)
-  grid_study:             # one scene per figure; sequences through the figure grid; a grid is
-    figure8:              # [n_x_contact, n_theta_contact] or numerics overrides;
-      theta:              # paper/errata.md, Section 3.3
+  grid_study:             # one scene per figure (Figure 8: the last Ē; Figures 9, 10: the first
+    figure8:              # and last a0); sequences through the figure grid; a grid is
+      theta:              # [n_x_contact, n_theta_contact] or numerics overrides (paper/errata.md)
         - {n_theta_contact: 30, theta_width: 4.0e-5}
         - {n_theta_contact: 60, theta_width: 1.0e-5}
         - {n_theta_contact: 120, theta_width: 2.5e-6}
@@ -193,9 +193,9 @@ foundation:
       x: [[16, 60], [24, 60], [32, 60]]
       r: [{n_r: 41}, {n_r: 61}, {n_r: 81}]
       x_edge: *x_edge
-      width: [{theta_width: 1.6e-4}, {theta_width: 4.0e-5}, {theta_width: 1.0e-5},
-              {theta_width: 2.5e-6}]   # the clustering alone, at N_theta = 161
-    figure10:
+      width: &width [{theta_width: 1.6e-4}, {theta_width: 4.0e-5}, {theta_width: 1.0e-5},
+                     {theta_width: 2.5e-6}]   # the clustering alone, at N_theta = 161
+    figure10:             # the same grids as figure9's, at the other end of the sweep
       theta:
         - {n_theta_contact: 30, theta_width: 4.0e-5}
         - {n_theta_contact: 60, theta_width: 1.0e-5}
@@ -203,6 +203,7 @@ foundation:
       x: [[16, 60], [24, 60], [32, 60]]
       r: [{n_r: 41}, {n_r: 61}, {n_r: 81}]
       x_edge: *x_edge
+      width: *width
   fields_dir: null        # directory for per-scene fields (.npz), "{figure}" replaced by the
                           # figure name; null: none (set by the rules)
 

@@ -150,17 +150,15 @@ properties:
       foundation:
         type: object
         additionalProperties: false
-        required: [uniform_grids, study_a0]
+        required: [uniform_grids, grid_study_table]
         properties:
           uniform_grids:
             type: array
             minItems: 1
             items: {type: array, minItems: 2, maxItems: 2, items: {type: integer, minimum: 2}}
-          study_a0:
-            description: the a0 of foundation.figure9 solved on each grid of the grid study
-            type: array
-            minItems: 2
-            items: {type: number}
+          grid_study_table:
+            description: "the grid study's table, its Figures 9-10 solves read; null: solved"
+            type: [string, "null"]
   work_precision:
     description: Run time against error (benchmarks/work_precision.py).
     type: object

@@ -271,9 +271,11 @@ for label, sc in (("paper scene, nu_F = 1", scene), ("nu_F = 1e4, tau_max = tau0
 # ## Grid refinement
 #
 # `benchmarks/foundation_grid_study.py` writes `results/foundation_grid_study.csv`: one scene
-# of each figure on sequences through the figure grid, refined in θ (the clustering width
-# shrinking with it), in x and in r, in the x-edge layer alone (x_edge: layers added toward
-# x = ±ℓ at a fixed grading ratio), and for Figure 9 in the width alone. It gives the
+# of each figure (Figure 8's stiffest foundation; the thickest foundation of the a₀ sweep for
+# Figure 9 and the thinnest for Figure 10, whose solves the forensic study below reads) on
+# sequences through the figure grid, refined in θ (the clustering width shrinking with it),
+# in x and in r, in the x-edge layer alone (x_edge: layers added toward x = ±ℓ at a fixed
+# grading ratio), and for Figures 9 and 10 in the width alone. It gives the
 # relative change to the next finer grid, the observed order of every three consecutive
 # grids, the Richardson limit and each grid's error against it, and the time per solve. Each
 # solve is checked as a stress-suite result is: the friction condition strictly, the force

@@ -35,7 +35,7 @@ rule chart_chunk:
         "logs/benchmarks/chart_chunk/arc{deg}_{i}.tsv"
     conda:
         "../envs/paper.yaml"
-    priority: -10
+    priority: PRIORITY["after"]
     threads: 1
     resources:
         mem_mb=2000,
@@ -61,7 +61,7 @@ rule chart_merge:
         "logs/benchmarks/chart_merge/arc{deg}.tsv"
     conda:
         "../envs/paper.yaml"
-    priority: -10
+    priority: PRIORITY["after"]
     threads: 1
     resources:
         mem_mb=1000,
@@ -85,7 +85,7 @@ rule chart_error:
         "logs/benchmarks/chart_error/interpolation_error.tsv"
     conda:
         "../envs/paper.yaml"
-    priority: -10
+    priority: PRIORITY["after"]
     threads: 1
     resources:
         mem_mb=2000,
@@ -110,7 +110,7 @@ rule chart_figure:
         "logs/benchmarks/chart_figure/chart.tsv"
     conda:
         "../envs/paper.yaml"
-    priority: -10
+    priority: PRIORITY["after"]
     threads: 1
     resources:
         mem_mb=1000,

@@ -11,6 +11,14 @@ from rules.code import CLI as CLI_CODE
 from rules.code import INPUT_CHECKS, SECTION_CODE, Drawing, figure_code, package_code
 
 
+# Job priorities (Snakemake starts the ready job of highest priority first): the paper's Figures
+# 3-10 and their data first (priority 0, the default), then the grid study whose errors
+# Figures 8-10 draw (its longest job first: foundation.smk), then the variants, then the
+# rest (forensic, stress, chart, notebooks). In a fresh reproduction on 2 cores, Figures 8-10
+# waited for the grid study behind the forensic and stress jobs when these came first.
+PRIORITY = {"paper": 0, "grid_study": -1, "variants": -5, "after": -10}
+
+
 def product_job(job, products, values=None):
     """Register ``job``'s configuration: what the ``products`` it computes read of ``values``
     (default: the config). Returns the path of its file (rule job_config)."""

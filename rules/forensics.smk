@@ -12,9 +12,14 @@ SECTION_FORENSICS = "Which computation gives the paper's Figures 6, 7 and 10"
 FORENSICS = {"membrane": ["forensics/membrane", "forensics/membrane_summary"],
              "foundation": ["forensics/foundation", "forensics/foundation_summary"]}  # fmt: skip
 # the foundation's reads Figure 9's solves from the fields of the Figures 9-10 job
-# (model.foundation.forensics.figure_solve) instead of solving them again
-FORENSICS_VALUES = {"membrane": config, "foundation": FOUNDATION_VALUES}
-FORENSICS_INPUTS = {"membrane": [], "foundation": ["results/fields/figure9"]}
+# (model.foundation.forensics.figure_solve), and those of the sweep's ends on the grid study's
+# grids from the grid study's table (grid_study_solves), instead of solving them again
+_FOUNDATION_READINGS = {**config["forensics"]["foundation"],
+                        "grid_study_table": "results/foundation_grid_study.csv"}
+FORENSICS_VALUES = {"membrane": config, "foundation": {
+    **FOUNDATION_VALUES, "forensics": {**config["forensics"], "foundation": _FOUNDATION_READINGS}}}
+FORENSICS_INPUTS = {"membrane": [], "foundation": ["results/fields/figure9",
+                                                   "results/foundation_grid_study.csv"]}
 for _section, _products in FORENSICS.items():
     product_job(f"forensics/{_section}", _products, FORENSICS_VALUES[_section])
 FIGURE_JOBS["forensics/membrane"] = Drawing(  # the readings that reproduce, the paper's criteria
@@ -45,7 +50,7 @@ rule forensics_data:
         "logs/forensics/{section}.log",
     benchmark:
         "logs/benchmarks/forensics_data/forensics/{section}.tsv"
-    priority: -10  # after the paper's outputs
+    priority: PRIORITY["after"]
     conda:
         "../envs/paper.yaml"
     threads: 1

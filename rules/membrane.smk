@@ -48,6 +48,7 @@ rule membrane_data:
         "logs/{job}.log",
     benchmark:
         "logs/benchmarks/membrane_data/{job}.tsv"
+    priority: lambda w: PRIORITY["variants" if w.job.startswith("variants/") else "paper"]
     conda:
         "../envs/paper.yaml"
     threads: 1
@@ -78,6 +79,7 @@ for _prefix, _rule in CURVATURE_JOBS.items():
             f"logs/{_prefix}figure6_figure7.log",
         benchmark:
             f"logs/benchmarks/{_rule}/figure6_figure7.tsv"
+        priority: PRIORITY["variants" if _prefix else "paper"]
         conda:
             "../envs/paper.yaml"
         threads: 1

@@ -41,6 +41,7 @@ rule notebook:
         "logs/benchmarks/notebook/notebooks/{name}.tsv"
     wildcard_constraints:
         name="[0-9][0-9]_[A-Za-z0-9_]+",
+    priority: PRIORITY["after"]
     conda:
         "../envs/paper.yaml"
     threads: 1

@@ -24,7 +24,7 @@ rule stress_data:
         "logs/benchmarks/stress_data/stress/{section}.tsv"
     conda:
         "../envs/paper.yaml"
-    priority: -10
+    priority: PRIORITY["after"]
     threads: 1
     resources:
         mem_mb=2000,  # measured max RSS: 1.24 GB (membrane), 0.69 GB (foundation), 2026-12-22

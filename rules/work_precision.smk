@@ -32,7 +32,7 @@ rule work_precision_data:
         "logs/work_precision/{section}.log",
     benchmark:
         "logs/benchmarks/work_precision_data/work_precision/{section}.tsv"
-    priority: -10
+    priority: PRIORITY["after"]
     conda:
         "../envs/paper.yaml"
     threads: 1

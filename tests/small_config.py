@@ -43,7 +43,8 @@ def small_config() -> dict:
                    for n, s in ((4, 2.0), (6, 4.0), (8, 8.0))],
     }
     f["grid_study"] = {name: copy.deepcopy(sequences) for name in f["grid_study"]}
-    f["grid_study"]["figure9"]["width"] = [{"theta_width": w} for w in (0.1, 0.05, 0.025)]
+    for figure in ("figure9", "figure10"):  # the same grids at both ends of the a0 sweep
+        f["grid_study"][figure]["width"] = [{"theta_width": w} for w in (0.1, 0.05, 0.025)]
     fm = cfg["forensics"]["membrane"]
     fm.update(readings=["derived", "hodge"], closures=["derived_balance"],
               own_compatibility=["derived"],

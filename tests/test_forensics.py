@@ -227,20 +227,59 @@ def test_a_trend_is_robust_only_with_one_sign_on_every_grid():
 
 def test_grid_study_grids_are_named_and_solved_once():
     """`study_grids`: each grid of the grid study for Figures 9-10 once, the figure grid
-    left out (it is the ``omega`` reading), named by sequence and refined value; an a0 of
-    ``study_a0`` outside the sweep is refused by name."""
-    import pytest
+    left out (it is the ``omega`` reading), named by sequence and refined value; they are
+    solved at the ends of the sweep, which are the grid study's scenes of Figures 9 and 10."""
     from small_config import small_config
 
-    from model.core.errors import ParameterError
-    from model.foundation.forensics import study_grids, study_scenes
+    from model.foundation.forensics import study_ends, study_grids
+    from model.foundation.products import study_scene
 
     cfg = small_config()
     grids = study_grids(cfg)
     assert "study_theta_24" in grids and "study_width_0.1" in grids
     assert not any(name.endswith("_4") or name == "study_theta_12" for name in grids)
     assert len(grids) == len({tuple(sorted(map(str, g.items()))) for g in grids.values()})
-    assert [a0 for a0, _ in study_scenes(cfg)] == [0.25, 0.75]
-    cfg["forensics"]["foundation"]["study_a0"] = [0.25, 0.6]
-    with pytest.raises(ParameterError, match="study_a0: 0.6 is not an a0"):
-        study_scenes(cfg)
+    assert [a0 for a0, _ in study_ends(cfg)] == [0.25, 0.75]
+    assert [study_scene(cfg, f) for f in ("figure9", "figure10")] == study_ends(cfg)
+
+
+@pytest.mark.slow  # two grid studies and two forensic studies on coarse grids: about 10 s
+def test_foundation_study_reads_the_sweep_ends_from_the_grid_study(tmp_path):
+    """With ``forensics.foundation.grid_study_table`` naming the grid study's table, the
+    sweep ends' solves on the study grids are read from it (`solve_scene` is not called on
+    a study grid) and the study's table is the one it makes solving them itself; a table of
+    another configuration (a grid of foundation.grid_study changed) is refused by the key."""
+    import model.foundation.forensics as ff
+    from model.core.files import write_csv
+    from model.core.products import compute
+    from model.foundation.products import grid_study
+
+    cfg = copy.deepcopy(CONFIG)
+    cfg["foundation"]["numerics"].update(n_x_contact=4, n_theta_contact=12, n_r=9,
+                                         foundation_stretch=[2.0, 4.0], theta_width=0.05,
+                                         balance_rtol=0.2)  # fmt: skip
+    cfg["foundation"]["figure9"]["a0"] = cfg["foundation"]["figure10"]["a0"] = [0.25, 0.5]
+    cfg["forensics"]["foundation"]["uniform_grids"] = [[4, 12]]
+    cfg["foundation"]["grid_study"] = {f: {"x": [[4, 12], [6, 12]], "r": [{"n_r": 9}, {"n_r": 11}]}
+                                       for f in ("figure8", "figure9", "figure10")}
+    solved = compute("forensics/foundation", cfg)
+    table = tmp_path / "foundation_grid_study.csv"
+    write_csv(grid_study(cfg), table)
+    cfg["forensics"]["foundation"]["grid_study_table"] = str(table)
+    ff._study.cache_clear()
+    ff.solve_scene.cache_clear()
+    calls = []
+    real = ff.solve_scene
+    ff.solve_scene = lambda scene, num: calls.append(num) or real(scene, num)
+    try:
+        read = compute("forensics/foundation", cfg)
+    finally:
+        ff.solve_scene = real
+    study = {ff.numerics(cfg, "figure9", **g) for g in ff.study_grids(cfg).values()}
+    assert len(study) == 2 and calls and not study & set(calls)
+    pd.testing.assert_frame_equal(read, solved, check_exact=False, rtol=1e-12)
+    ff._study.cache_clear()
+    cfg["foundation"]["grid_study"]["figure10"]["x"][1] = [8, 12]  # not the table's grid
+    with pytest.raises(ParameterError, match=r"forensics\.foundation\.grid_study_table: row "
+                                             r"\d+ is not the x grid"):
+        compute("forensics/foundation", cfg)

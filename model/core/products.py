@@ -68,8 +68,8 @@ PRODUCTS = {
                    "forensics.membrane"))
           for name, table in (("membrane", "table"), ("membrane_summary", "summary"))],
         *[Product(f"forensics/{name}", f"model.foundation.forensics:foundation_{table}",
-                  (*FOUNDATION_SCAN, "foundation.figure9", "foundation.grid_study",
-                   "forensics.foundation"))
+                  (*FOUNDATION_SCAN, "foundation.figure9", "foundation.figure10",
+                   "foundation.grid_study", "forensics.foundation"))
           for name, table in (("foundation", "table"), ("foundation_summary", "summary"))],
         Product("stress/membrane", "model.membrane.stress:membrane", (*MEMBRANE_SCAN,
                 "stress.membrane")),

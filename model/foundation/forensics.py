@@ -17,8 +17,12 @@ Readings (`READINGS`), each giving the grid sums (Σ ·)^{1/2} of the figures:
   finite differences, x and r uniform, N_r from the x-spacing), at each size;
 - ``study_<sequence>_<value>``: each grid of the grid study's sequences for Figures 9–10
   (``foundation.grid_study``; `study_grids`) other than the figure grid, named by its sequence
-  and the value of the parameter it refines (``study_theta_120``: n_θ = 120), on the
-  scenes ``study_a0`` of the sweep (its ends: the sign of a trend, at a fraction of the cost).
+  and the value of the parameter it refines (``study_theta_120``: n_θ = 120), on the two ends
+  of the sweep (`study_ends`: the sign of a trend, at a fraction of the cost). These are the
+  grid study's own scenes for Figures 9 and 10 (`model.foundation.products.STUDY_SCENE`), so
+  their solves are read from its table (``forensics.foundation.grid_study_table``: the grid
+  study job's, checked against ``foundation.grid_study``; `grid_study_solves`) where it is
+  given, else solved here: the same numbers either way.
 
 Is a trend with thickness a property of the model or of the grid? The grid readings (the
 figure grid ``omega``, the grid study's grids, the uniform grids) report every measure of the
@@ -46,6 +50,7 @@ import pandas as pd
 from model.core import resources
 from model.core.errors import ParameterError
 from model.core.parallel import run_all
+from model.core.results import read_results_table
 from model.core.theta_grid import theta_grid
 from model.foundation.contact import solve_scene
 from model.foundation.contact_grid import ContactGrid
@@ -58,6 +63,7 @@ from model.foundation.products import (
     numerics,
     scenes,
     study_grid,
+    study_scene,
 )
 from model.foundation.reduction import load_sources
 from model.foundation.responses import mirrored, mode_responses
@@ -156,16 +162,62 @@ def study_grids(cfg: dict) -> dict[str, dict]:
     return grids
 
 
-def study_scenes(cfg: dict) -> list:
-    """The scenes of Figure 9's sweep solved on the grid study's grids
-    (``forensics.foundation.study_a0``; ParameterError for an a₀ not in the sweep)."""
-    sweep = dict(scenes(cfg, "figure9"))
-    chosen = [float(a0) for a0 in cfg["forensics"]["foundation"]["study_a0"]]
-    missing = [a0 for a0 in chosen if a0 not in sweep]
-    if missing:
-        raise ParameterError(f"forensics.foundation.study_a0: {missing[0]:g} is not an a0 of "
-                             "foundation.figure9")  # fmt: skip
-    return [(a0, sweep[a0]) for a0 in chosen]
+def study_ends(cfg: dict) -> list:
+    """(a₀, Scene) of the first and the last a₀ of Figure 9's sweep (the paper's: the thickest
+    and the thinnest foundation), solved on each grid of `study_grids`."""
+    sweep = scenes(cfg, "figure9")
+    return sweep[:1] + sweep[-1:] if len(sweep) > 1 else sweep
+
+
+GRID_STUDY_TABLE = "forensics.foundation.grid_study_table"
+
+
+def grid_study_solves(cfg: dict) -> dict:
+    """{(Scene, Numerics): what the readings use of that solve (shape, diagnostics and
+    `GRID_MEASURES`)} of the grid study's rows for Figures 9 and 10 in the table at
+    ``forensics.foundation.grid_study_table`` ({} when it is null). Each row must be the grid of
+    ``foundation.grid_study`` in its place in its sequence, on the figure's study scene
+    (ParameterError naming the key and the row otherwise: a table of another
+    configuration)."""
+    path = cfg["forensics"]["foundation"].get("grid_study_table")
+    if not path:
+        return {}
+    table = read_results_table(path, "foundation_grid_study", flag=GRID_STUDY_TABLE,
+                               columns=("figure", "sequence", "value", "n_x_contact",
+                                        "n_theta_contact", "theta_width", "stretch_x",
+                                        "n_x", "n_theta", "n_r", *SAVED_MEASURES))  # fmt: skip
+    solves = {}
+    for figure in SWEEP_FIGURES:
+        studied = cfg["foundation"]["grid_study"].get(figure, {})
+        value, scene = study_scene(cfg, figure)
+        rows = table[table["figure"] == figure]
+        if set(rows["sequence"]) != set(studied):
+            raise ParameterError(f"{GRID_STUDY_TABLE}: the sequences of {figure} are not those "
+                                 f"of foundation.grid_study.{figure} (a table of another "
+                                 "configuration)")  # fmt: skip
+        for name, entries in studied.items():
+            part = rows[rows["sequence"] == name]
+            if len(part) != len(entries):
+                raise ParameterError(f"{GRID_STUDY_TABLE}: {len(part)} rows of {figure}'s "
+                                     f"{name} sequence, against {len(entries)} grids in "
+                                     f"foundation.grid_study.{figure}.{name}")  # fmt: skip
+            for entry, (i, row) in zip(entries, part.iterrows(), strict=True):
+                num = numerics(cfg, figure, **study_grid(entry))
+                shape = numerics_shape(scene, num)
+                width = np.nan if num.theta_width is None else num.theta_width
+                if ((row["value"], row["n_x_contact"], row["n_theta_contact"],
+                     row["stretch_x"]) != (value, num.n_x_contact, num.n_theta_contact,
+                                           num.foundation_stretch[0])
+                        or not np.array_equal(row["theta_width"], width, equal_nan=True)
+                        or tuple(int(row[k]) for k in ("n_x", "n_theta", "n_r")) != shape):
+                    raise ParameterError(f"{GRID_STUDY_TABLE}: row {i} is not the {name} grid "
+                                         f"{entry} of foundation.grid_study.{figure} on the "
+                                         f"study scene {value:g} (a table of another "
+                                         "configuration)")  # fmt: skip
+                solves[(scene, num)] = SimpleNamespace(
+                    shape=shape, **{k: float(row[k]) for k in SAVED_MEASURES
+                                    if k != "cycle_nodes"}, cycle_nodes=int(row["cycle_nodes"]))
+    return solves
 
 
 def _task(cfg_json: str, family: str) -> list[dict]:
@@ -192,13 +244,26 @@ def _task(cfg_json: str, family: str) -> list[dict]:
     return rows
 
 
+def read_rows(cfg: dict, family: str, solves: dict) -> list[dict] | None:
+    """The rows of a grid-study family read from ``solves`` (`grid_study_solves`), or None when
+    one of its scenes is not there (the family is solved)."""
+    if not family.startswith("study_"):
+        return None
+    num, sweep, _ = family_grid(cfg, family)
+    if any((scene, num) not in solves for _, scene in sweep):
+        return None
+    return [row for a0, scene in sweep
+            for row in _rows(family, a0, {k: getattr(solves[(scene, num)], k)
+                                          for k in GRID_MEASURES}, solves[(scene, num)])]
+
+
 def family_grid(cfg: dict, family: str) -> tuple:
     """(numerics, the a₀ sweep solved on them, the configuration key that sets the grid) of a
     task family of `families`."""
     if family == "figure":
         return numerics(cfg, "figure9"), scenes(cfg, "figure9"), "foundation.numerics"
     if family.startswith("study_"):
-        return (numerics(cfg, "figure9", **study_grids(cfg)[family]), study_scenes(cfg),
+        return (numerics(cfg, "figure9", **study_grids(cfg)[family]), study_ends(cfg),
                 "foundation.grid_study")  # fmt: skip
     n_x, n_theta = (int(v) for v in family.removeprefix("uniform_").split("x"))
     num = numerics(cfg, "figure9", n_x_contact=n_x, n_theta_contact=n_theta, n_r=None,
@@ -206,10 +271,15 @@ def family_grid(cfg: dict, family: str) -> tuple:
     return num, scenes(cfg, "figure9"), "forensics.foundation.uniform_grids"
 
 
-def require_memory(cfg: dict) -> None:
-    """Every grid of the study estimated before any is solved (`model.core.resources`): one
-    that does not fit is refused, naming its family and the key that sets it."""
-    for family in families(cfg):
+def require_memory(cfg: dict, todo: list[str] | None = None) -> None:
+    """Every grid the study solves (``todo``, else those of `families` that
+    `grid_study_solves` does not hold) estimated before any is solved
+    (`model.core.resources`): one that does not fit is refused, naming its family and the key
+    that sets it."""
+    if todo is None:
+        solves = grid_study_solves(cfg)
+        todo = [f for f in families(cfg) if read_rows(cfg, f, solves) is None]
+    for family in todo:
         num, sweep, key = family_grid(cfg, family)
         for _, scene in sweep:
             shape = numerics_shape(scene, num)
@@ -248,10 +318,12 @@ def grid_kind(reading: str) -> str:
 def _study(cfg_json: str) -> pd.DataFrame:
     """Every row, the costliest tasks run first, the rows in the order of the configuration."""
     cfg = json.loads(cfg_json)
-    require_memory(cfg)
-    todo = families(cfg)
-    results = dict(zip(todo, run_all(_task, [(cfg_json, f) for f in todo]), strict=True))
-    shown = ["figure", *study_grids(cfg), *(f for f in todo if f.startswith("uniform_"))]
+    solves = grid_study_solves(cfg)
+    results = {f: read_rows(cfg, f, solves) for f in families(cfg)}
+    todo = [f for f, rows in results.items() if rows is None]
+    require_memory(cfg, todo)
+    results.update(zip(todo, run_all(_task, [(cfg_json, f) for f in todo]), strict=True))
+    shown = ["figure", *study_grids(cfg), *(f for f in results if f.startswith("uniform_"))]
     return pd.DataFrame([row for family in shown for row in results[family]])
 
 

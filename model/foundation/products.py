@@ -209,6 +209,18 @@ def study_grid(entry) -> dict:
     return dict(entry)
 
 
+# the grid study's scene of each figure, by its place in the figure's scan: Figure 8's stiffest
+# foundation (Ē = 100); the two ends of the a₀ sweep that Figures 9 and 10 share, the thickest
+# foundation for Figure 9 and the thinnest for Figure 10, whose solves the forensic study's
+# trends with thickness read (`model.foundation.forensics`)
+STUDY_SCENE = {"figure8": -1, "figure9": 0, "figure10": -1}
+
+
+def study_scene(cfg: dict, figure: str) -> tuple[float, Scene]:
+    """(scanned value, Scene) of the grid study's scene of ``figure`` (`STUDY_SCENE`)."""
+    return scenes(cfg, figure)[STUDY_SCENE[figure]]
+
+
 def grid_study(cfg: dict) -> pd.DataFrame:
     """One scene of each figure on the grid sequences ``foundation.grid_study[figure]``
     (name -> [grid, ...] (`study_grid`), each refining through the figure grid), with that
@@ -223,8 +235,7 @@ def grid_study(cfg: dict) -> pd.DataFrame:
     Figure 8's Ē = 100 on θ-grid 30, w = 4e-5, by 1.4 %)."""
     rows = []
     for figure, sequences in cfg["foundation"]["grid_study"].items():
-        scan = scenes(cfg, figure)  # Fig. 8: stiffest Ē; Fig. 9: thinnest; Fig. 10: middle a₀
-        value, scene = scan[{"figure8": -1, "figure9": 0, "figure10": len(scan) // 2}[figure]]
+        value, scene = study_scene(cfg, figure)
         for name, grids in sequences.items():
             for entry in grids:
                 num = numerics(cfg, figure, **study_grid(entry))
