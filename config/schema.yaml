@@ -107,6 +107,8 @@ $defs:
       newton_max_iterations: {type: integer, minimum: 1, description: "semismooth Newton steps"}
       friction_rtol: {$ref: "#/$defs/positive", description: "tolerance of the friction condition"}
       cycle_multiplier_rtol: {$ref: "#/$defs/non_negative", description: "accepted multiplier of a two-cycle"}
+      mixed_precision_n: {description: "Newton matrices of this many rows or more: float32 LU refined in float64; null: float64 LU",
+                          oneOf: [{type: "null"}, {type: integer, minimum: 1}]}
       band_fraction: {type: number, minimum: 0, exclusiveMaximum: 0.5, description: "edge band left out of omega"}
       balance_rtol: {$ref: "#/$defs/positive", description: "refuse a grid whose force balance fails by more"}
 properties:
@@ -304,7 +306,8 @@ properties:
           - $ref: "#/$defs/foundation_numerics"
           - required: [n_x_contact, n_theta_contact, theta_width, n_r, foundation_stretch,
                        x_symmetric, limiting_variant, newton_rtol, newton_max_iterations,
-                       friction_rtol, cycle_multiplier_rtol, band_fraction, balance_rtol]
+                       friction_rtol, cycle_multiplier_rtol, mixed_precision_n, band_fraction,
+                       balance_rtol]
       figure8:
         type: object
         additionalProperties: false

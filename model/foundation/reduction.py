@@ -29,16 +29,21 @@ once per scene and reused by every Newton and active-set iteration; the result i
 monolithic solve of the same discrete system (tested; `model.foundation.reference`).
 Optionally (``x_symmetric``) only loads symmetric under x → −x are solved for (half the
 unknowns); the full solve shows the symmetry and gives the same solution (tested).
+
+Each Newton step solves K δy = −R with the dense reduced Jacobian K: by its float64 LU, or,
+from ``mixed_precision_n`` rows on, by a float32 LU of the power-of-2 equilibrated K refined
+in float64 to a bounded componentwise backward error (`model.core.refined_lu`, which falls
+back to the float64 LU where refinement does not reach the bound).
 """
 
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg as sla
 import scipy.sparse as sps
 
 from model.core import resources
 from model.core.operator import DiscreteOperator
+from model.core.refined_lu import RefinedLU, double_solve
 from model.core.theta_grid import theta_grid
 from model.foundation.assembly import foundation_module, module_params, shell_module
 from model.foundation.contact_grid import ContactGrid
@@ -184,7 +189,10 @@ class ReducedProblem:
         self.R_b0[pos[keep]] = R_b0[keep]
         self.K_b = np.empty((self.rows_kept.size, self.Z1.shape[1]))
         self.K_b[pos[keep]] = self.through_Z(J_b[np.flatnonzero(keep)][:, self.used])
-        self._K = np.empty(self.K_b.shape, order="F")  # the Newton matrix, factored in place
+        self._K = np.empty(self.K_b.shape, order="F")  # the Newton matrix (Fortran order)
+        threshold = self.numerics.mixed_precision_n
+        self.mixed_lu = (RefinedLU(self.K_b.shape[0]) if threshold is not None
+                         and self.K_b.shape[0] >= threshold else None)  # fmt: skip
         # ‖R_S(0)‖ of the bonded rows: the edge loads, the scale of the residuals reported
         self.load_norm = float(np.linalg.norm(self.R_b0))
 
@@ -235,7 +243,7 @@ class ReducedProblem:
     def residual(self, y, limiting, jacobian=True):
         """R_S(Z y) on the rows kept and (if asked) its reduced Jacobian: bonded rows from
         K_b, limiting rows evaluated. The Jacobian is written into one buffer, reused by every
-        step (the previous step's matrix is no longer needed: `newton_step` factors it in
+        step (the previous step's matrix is no longer needed: `newton_step` may factor it in
         place)."""
         R = self.R_b0 + self.K_b @ y
         K = None
@@ -254,10 +262,10 @@ class ReducedProblem:
 
     def newton_step(self, y, limiting):
         """One Newton step on R_S(Z y) = 0 with the rows of the limiting map: returns the new
-        y and the relative step ‖δy‖/‖y‖."""
+        y and the relative step ‖δy‖/‖y‖. K δy = −R by the float64 LU, or by the refined
+        float32 LU (``mixed_lu``, module docstring)."""
         R, K = self.residual(y, limiting)
-        lu = sla.lu_factor(K, overwrite_a=True, check_finite=False)  # K is Fortran-ordered
-        dy = sla.lu_solve(lu, -R, check_finite=False)
+        dy = (self.mixed_lu.solve if self.mixed_lu else double_solve)(K, -R)
         y = y + dy
         return y, float(np.linalg.norm(dy) / max(np.linalg.norm(y), 1e-300))
 

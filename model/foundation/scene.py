@@ -79,7 +79,9 @@ class Numerics:
     limiting-equilibrium rows (derived | printed); the semismooth Newton stops at a step
     ``|δy|/|y| ≤ newton_rtol`` within ``newton_max_iterations``; ``friction_rtol`` the
     tolerance of the friction condition and of the multiplier's sign; a two-cycle of nodes at
-    the limit is accepted if their λ ≥ −``cycle_multiplier_rtol`` max|λ|. Measures:
+    the limit is accepted if their λ ≥ −``cycle_multiplier_rtol`` max|λ|; a Newton matrix of
+    at least ``mixed_precision_n`` rows is solved by a float32 LU refined in float64
+    (`model.core.refined_lu`; None: the float64 LU throughout). Measures:
     ``band_fraction`` of each side's extent left out of ω for the converging norms.
     Admissibility: a grid whose force balance (`model.foundation.balance`) fails by more than
     ``balance_rtol`` of the edge forces is refused.
@@ -96,6 +98,7 @@ class Numerics:
     newton_max_iterations: int
     friction_rtol: float
     cycle_multiplier_rtol: float
+    mixed_precision_n: int | None
     band_fraction: float
     balance_rtol: float
 
@@ -108,6 +111,8 @@ class Numerics:
         if self.n_r is not None and int(self.n_r) < 4:
             raise ParameterError(f"foundation.numerics.n_r = {self.n_r}: the shell rows read "
                                  "the top four r-layers, so n_r >= 4")
+        if self.mixed_precision_n is not None:
+            require_positive("foundation.numerics.mixed_precision_n", self.mixed_precision_n)
         if self.theta_width is not None:
             require_in_open_interval("foundation.numerics.theta_width", self.theta_width, 0, 1)
 
