@@ -169,8 +169,9 @@ foundation:
     cycle_multiplier_rtol: 1.0e-2  # a two-cycle of nodes at the limit is frozen limiting and
                                    # accepted if their lambda >= -this max|lambda| (measured on
                                    # the figure grid: see paper/errata.md)
-    mixed_precision_n: null     # Newton matrices of at least this many rows: a float32 LU refined
-                                # in float64 (model/core/refined_lu.py); null: float64 LU
+    mixed_precision_n: 2500     # Newton matrices of at least this many rows: a float32 LU refined
+                                # in float64 (model/core/refined_lu.py; the grid study's finest
+                                # grids, 3050-3146 rows); null: float64 LU (design decisions)
     band_fraction: 0.1    # converging measure: omega less a band of 1/10 of each side's extent
     balance_rtol: 0.01    # refuse a grid on which the shell's edge forces differ from the
                           # traction passed to the foundation plus the limiting zone's share by

@@ -536,3 +536,59 @@
     size. No multifrontal solver is a dependency and there is no switch to select one. To be
     revisited if the mode matrices grow by an order of magnitude (a 3-D foundation without
     the θ-modes, or much finer (x, r) grids), where multifrontal factorization pays.
+
+- key: mixed_precision_lu
+  title: "A float32 LU refined in float64 for the foundation's large Newton systems"
+  section: "3.3"
+  adopted: true
+  tried: >-
+    Every semismooth Newton step of the reduced problem solves a dense system with the Newton
+    matrix K, by its float64 LU. Instead: the LU of a float32 copy of K equilibrated by powers
+    of two (exact in binary), refined in float64 against the unscaled K until the
+    componentwise backward error of the step is below a fixed bound, else the float64 LU
+    after all (`model.core.refined_lu`), from `foundation.numerics.mixed_precision_n` rows
+    on. Timed against the float64 LU on Figure 9's scene on the grid study's grids, the LU
+    alone and the whole solve from cold caches, the two alternating, with every measure of
+    the figure tables both ways; and the figure-grid products both ways with the threshold
+    below the figure grid's size.
+  measured:
+    - measure: "LU and solve alone, the bonded and the converged Newton matrix"
+      result: "mixed 1.42–1.61× faster on 3050 and 3146 rows, 1.44–1.48× on 2318, 1.35–1.45× on 1586, 1.17–1.18× on 806"
+      against: "the float64 LU in the same run (a first run, the machine more loaded: 1.42–1.63× on 3050 and 3146 rows, 1.26–1.34× on 1586)"
+      how: "benchmarks/mixed_precision_lu.py --repeats 7 --lu-repeats 7, OPENBLAS_NUM_THREADS=1, medians of 7 alternating, the machine shared (benchmarks/results/mixed_precision_lu.csv)"
+      when: 2026-12-25
+    - measure: componentwise backward error of the step
+      result: "mixed 6.3e-16 … 5.1e-14 (bound 1e-13), in 3–5 corrections, no fallback"
+      against: "float64 LU 1.0e-10 … 4.7e-7 (partial pivoting on the unscaled K: cond 1.7e11 and 6.5e14 on the figure grid, 6.2e5 and 6.6e5 after the scaling)"
+      how: the same runs
+      when: 2026-12-25
+    - measure: "whole solve on the grid study's finest grids (θ 120, x 32, x_edge 32)"
+      result: "mixed 1.41×, 1.20×, 1.17× faster; the time in the linear solves 2.28×, 1.63×, 1.46× smaller"
+      against: "float64 LU; the first run (medians of 5): 1.18×, 1.18×, 0.99×, the linear solves 1.34×, 1.50×, 1.44×"
+      how: "benchmarks/mixed_precision_lu.py (benchmarks/results/mixed_precision_solves.csv)"
+      when: 2026-12-25
+    - measure: "whole solve on the figure grid (1586 rows), x 24 (2318) and θ 30 (806)"
+      result: "mixed 1.14×, 1.23×, 0.99× faster"
+      against: "float64 LU; the first run: 1.05× and 0.99× (θ 30 not run)"
+      how: the same runs
+      when: 2026-12-25
+    - measure: "every measure of the figure tables, the grid study's finest grids"
+      result: "band norms within 1.0e-10 relative (a₀ = 0.25; 3.3e-10 for a₀ = 0.75, Figure 8's Ē = 100 and Figure 10's a₀ = 0.5 on θ 120), the other norms and resultants within 2.7e-11, the multiplier violation and the force imbalance within 2.8e-12 and 1.9e-12 absolute (a₀ = 0.25); limiting sets equal"
+      against: "the tolerances of the outputs that solve these grids: forensic values 1e-8, work–precision values 1e-9 (tests/reference/tolerances.yaml)"
+      how: "benchmarks/results/mixed_precision_measures.csv; the other scenes one run of each, both ways"
+      when: 2026-12-25
+    - measure: "Figures 8–10 and the foundation stress suite on the figure grid, threshold 1500"
+      result: "Figure 8's shear_l2_band moved by 1.7e-9 relative (17 % of its tolerance), the other columns by at most 7 % of theirs; the stress suite within 2.3e-11"
+      against: "the float64 LU"
+      how: "model.core.products.compute both ways (mixed_precision_n 1500 and null), one run"
+      when: 2026-12-25
+  why: >-
+    On the grid study's finest grids the Newton matrices' LU is the largest single cost of a
+    solve, and the refined float32 LU takes most of it away while leaving a step whose
+    backward error is orders of magnitude below the float64 LU's own; every measure moves by
+    a small fraction of the regression tolerances, the Newton iteration is unchanged, and a
+    step the refinement cannot settle is the float64 LU's, so nothing is returned worse. The
+    threshold keeps the figure grid on the float64 LU: there the gain on a whole solve is
+    smaller and within the spread of this shared machine, while the figure products' band
+    norms would move by a sizeable fraction of their tolerance (round-off of the same kind
+    as a change of BLAS threads) and their references with them.

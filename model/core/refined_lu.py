@@ -31,10 +31,11 @@ import scipy.linalg as sla
 
 log = logging.getLogger(__name__)
 
-# Measured on the foundation's Newton matrices of the grid study's finest grids (n = 3050,
-# 3146; benchmarks/mixed_precision_lu.py): the float64 LU of K leaves ω = 6e-10 ... 5e-7
-# (K's rows span ~27 orders of magnitude; partial pivoting on the unscaled K), refinement
-# reaches ω < 1e-14 in 4-5 corrections, cond(S) ~ 6e5
+# Measured on the foundation's Newton matrices, n = 806 ... 3146 (Figure 9's scene on the grid
+# study's grids, benchmarks/mixed_precision_lu.py): the float64 LU of the unscaled K leaves
+# ω = 1.0e-10 ... 4.7e-7, refinement reaches 6e-16 ... 5.1e-14 in 3-5 corrections (figure grid:
+# cond(K) 1.7e11 and 6.5e14, cond(S) 6.2e5 and 6.6e5). The bound lies between: below the
+# float64 LU's ω on every matrix measured, above the floor refinement reaches.
 BACKWARD_ERROR = 1.0e-13  # accept a refined x at this componentwise backward error
 MAX_STEPS = 10  # corrections before the float64 LU solves instead
 
