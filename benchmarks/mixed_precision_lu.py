@@ -38,7 +38,7 @@ from work_precision import machine
 
 from model.core.command_line import Parser
 from model.core.files import write_csv
-from model.core.refined_lu import RefinedLU, double_solve
+from model.core.refined_lu import RefinedLU, componentwise_backward_error, double_solve
 from model.foundation import reduction
 from model.foundation.contact import ContactSolver
 from model.foundation.mode_responses import TruncatedModeSolver
@@ -59,11 +59,6 @@ def grids(cfg: dict) -> list[tuple[str, dict]]:
             ("theta finest", study_grid(study["theta"][-1])),
             ("x finest", study_grid(study["x"][-1])),
             ("x_edge finest", study_grid(study["x_edge"][-1]))]  # fmt: skip
-
-
-def backward_error(K, x, b) -> float:
-    """max_i |b − K x|_i / (|K| |x| + |b|)_i in float64 (Oettli–Prager)."""
-    return float(np.max(np.abs(b - K @ x) / (np.abs(K) @ np.abs(x) + np.abs(b))))
 
 
 @contextlib.contextmanager
@@ -120,8 +115,8 @@ def lu_rows(name, solver, sol, repeats) -> list[dict]:
         t64, t_mixed = (statistics.median(times[k]) for k in ("double", "mixed"))
         rows.append({"grid": name, "n": A.shape[0], "matrix": matrix, "repeats": repeats,
                      "double_s": t64, "mixed_s": t_mixed, "speedup": t64 / t_mixed,
-                     "double_backward_error": backward_error(A, x["double"], b),
-                     "mixed_backward_error": backward_error(A, x["mixed"], b),
+                     "double_backward_error": componentwise_backward_error(A, x["double"], b),
+                     "mixed_backward_error": componentwise_backward_error(A, x["mixed"], b),
                      "corrections": len(mixed.last_omega),
                      "fallbacks": mixed.counts["fallback"],
                      "solution_difference": float(np.linalg.norm(x["mixed"] - x["double"])

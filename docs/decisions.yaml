@@ -567,6 +567,11 @@
       against: "float64 LU; the first run (medians of 5): 1.18×, 1.18×, 0.99×, the linear solves 1.34×, 1.50×, 1.44×"
       how: "benchmarks/mixed_precision_lu.py (benchmarks/results/mixed_precision_solves.csv)"
       when: 2026-12-25
+    - measure: "the same, a third run with both cores busy with other jobs (medians of 3)"
+      result: "whole solves 1.03×, 0.93×, 1.84× (noise); the linear solves 1.12–1.32× smaller on the finest grids, 1.4–2.3× larger on 806–2318 rows; the LU alone 0.99–1.34× on the finest, 0.11–1.14× below"
+      against: float64 LU
+      how: "benchmarks/mixed_precision_lu.py --repeats 3 --lu-repeats 5, not committed"
+      when: 2026-12-25
     - measure: "whole solve on the figure grid (1586 rows), x 24 (2318) and θ 30 (806)"
       result: "mixed 1.14×, 1.23×, 0.99× faster"
       against: "float64 LU; the first run: 1.05× and 0.99× (θ 30 not run)"
@@ -577,6 +582,11 @@
       against: "the tolerances of the outputs that solve these grids: forensic values 1e-8, work–precision values 1e-9 (tests/reference/tolerances.yaml)"
       how: "benchmarks/results/mixed_precision_measures.csv; the other scenes one run of each, both ways"
       when: 2026-12-25
+    - measure: "the float64 solve's own answers, one process against another (the same grids)"
+      result: "band norms up to 4.7e-10 relative apart, the other norms and resultants 2.7e-11, the force imbalance and multiplier violation 9.7e-9"
+      against: "mixed against float64 in one process: 1.6e-10, 3.2e-11, 9.9e-9"
+      how: "the float64 columns of two runs of benchmarks/mixed_precision_lu.py"
+      when: 2026-12-25
     - measure: "Figures 8–10 and the foundation stress suite on the figure grid, threshold 1500"
       result: "Figure 8's shear_l2_band moved by 1.7e-9 relative (17 % of its tolerance), the other columns by at most 7 % of theirs; the stress suite within 2.3e-11"
       against: "the float64 LU"
@@ -586,9 +596,12 @@
     On the grid study's finest grids the Newton matrices' LU is the largest single cost of a
     solve, and the refined float32 LU takes most of it away while leaving a step whose
     backward error is orders of magnitude below the float64 LU's own; every measure moves by
-    a small fraction of the regression tolerances, the Newton iteration is unchanged, and a
-    step the refinement cannot settle is the float64 LU's, so nothing is returned worse. The
-    threshold keeps the figure grid on the float64 LU: there the gain on a whole solve is
-    smaller and within the spread of this shared machine, while the figure products' band
-    norms would move by a sizeable fraction of their tolerance (round-off of the same kind
-    as a change of BLAS threads) and their references with them.
+    a small fraction of the regression tolerances, no more than the float64 solve's answers
+    move from one run to the next, the Newton iteration is unchanged, and a step the
+    refinement cannot settle is the float64 LU's, so nothing is returned worse. The gain on a
+    whole solve depends on the load of this shared machine (with both cores busy it was
+    within the noise), but it was never a loss on the finest grids' linear solves. The
+    threshold keeps the figure grid and smaller grids on the float64 LU: there the gain on a
+    whole solve is small and was not seen in every run, the mixed solve was slower under
+    load, and the figure products' band norms would move by a sizeable fraction of their
+    tolerance, their references with them.

@@ -8,24 +8,15 @@ import dataclasses
 
 import numpy as np
 import pytest
-import yaml
+
+# the config's numerics on test_contact's small grid (N_x × N_θ × N_r = 9 × 33 × 7: 104
+# reduced unknowns, a limiting zone)
+from test_contact import COARSE, CONFIG
 
 from model.core.errors import ParameterError
-from model.core.refined_lu import RefinedLU, double_solve
+from model.core.refined_lu import RefinedLU, componentwise_backward_error, double_solve
 from model.foundation.contact import ContactSolver
 from model.foundation.products import measures, numerics, scenes
-
-with open("config/config.yaml") as _f:
-    CONFIG = yaml.safe_load(_f)
-# the config's numerics on a grid small enough for a test (as tests/test_contact.py's COARSE:
-# N_x × N_θ × N_r = 9 × 33 × 7, 104 reduced unknowns, a limiting zone)
-COARSE = dict(n_x_contact=4, n_theta_contact=12, n_r=None, foundation_stretch=[2.0, 4.0],
-              theta_width=0.05, band_fraction=0.25, balance_rtol=0.2)  # fmt: skip
-
-
-def backward_error(K, x, b) -> float:
-    """max_i |b − K x|_i / (|K| |x| + |b|)_i in float64."""
-    return float(np.max(np.abs(b - K @ x) / (np.abs(K) @ np.abs(x) + np.abs(b))))
 
 
 def badly_scaled(n: int, decades: float, singular_decades: float = 0.0, seed: int = 0):
@@ -49,7 +40,7 @@ def test_refinement_meets_its_bound_on_a_badly_scaled_matrix():
     x = lu.solve(K, b)
     assert lu.counts["refined"] == 1 and lu.counts["fallback"] == 0, dict(lu.counts)
     assert np.array_equal(K, kept), "the refined solve changed K"
-    omega = backward_error(K, x, b)
+    omega = componentwise_backward_error(K, x, b)
     assert omega <= lu.bound, f"backward error {omega:.3g} above the bound {lu.bound}"
     assert lu.last_omega[-1] == pytest.approx(omega, rel=1e-3)  # its float32 |S| estimate
 

@@ -47,6 +47,12 @@ def double_solve(K: np.ndarray, b: np.ndarray) -> np.ndarray:
     return sla.lu_solve(lu, b, check_finite=False)
 
 
+def componentwise_backward_error(K: np.ndarray, x: np.ndarray, b: np.ndarray) -> float:
+    """ω(x) = max_i |b − K x|_i / (|K| |x| + |b|)_i in float64 (the check of a solve, by
+    the tests and benchmarks/mixed_precision_lu.py; `RefinedLU` estimates it in float32)."""
+    return float(np.max(np.abs(b - K @ x) / (np.abs(K) @ np.abs(x) + np.abs(b))))
+
+
 def powers_of_two(largest: np.ndarray) -> np.ndarray:
     """2⁻ᵉ with largest = f 2ᵉ, f ∈ [½, 1): the exact scale that brings each ``largest`` into
     [½, 1) (1 where it is 0, inf or NaN)."""
