@@ -286,23 +286,33 @@ def _grid(case, refinement):
 
 
 @functools.cache
+def exact_residual(target, fields, params, key):
+    """Row ``key`` of ``target``'s symbolic equations applied to ``fields`` with the parameter
+    values ``params`` ((name, value) pairs), as a numpy function of the coordinates: shared
+    by the cases that differ only in scheme or extras (spectral, p4). The values replace
+    the parameters in one pass (``xreplace``; ``subs`` rebuilt the expression once per
+    parameter, seconds per case, for the same expression up to rounding)."""
+    eqs = equation_set(target)
+    subs = dict(zip(eqs.unknowns, fields(*eqs.coords), strict=True))
+    values = dict(params)
+    expr = eqs.residuals()[key].subs(subs).doit().xreplace({s: values[s.name]
+                                                             for s in eqs.params})
+    return sp.lambdify(eqs.coords, expr, "numpy")
+
+
+@functools.cache
 def exact_functions(case_id):
     """(key -> numpy function of the coordinates: the symbolic residual on the fields,
     the fields as numpy functions)."""
     case = CASES_BY_ID[case_id]
     eqs = equation_set(case.target)
-    fields = case.fields(*eqs.coords)
-    subs = dict(zip(eqs.unknowns, fields, strict=True))
-    values = {s: case.params[s.name] for s in eqs.params}
     keys = [(k, None) for k in eqs.keys("interior")]
     keys += [(k, b) for b in case.faces for k in eqs.keys(b)]
     keys += [(f"extra_{e}", None) for e in case.extras]
-    exprs = eqs.residuals()
-    out = {}
-    for key, face in keys:  # face: the boundary a boundary row holds on (None: interior)
-        expr = exprs[key].subs(subs).doit().subs(values)
-        out[key, face] = sp.lambdify(eqs.coords, expr, "numpy")
-    field_fns = [sp.lambdify(eqs.coords, f, "numpy") for f in fields]
+    params = tuple(sorted(case.params.items()))
+    out = {(key, face): exact_residual(case.target, case.fields, params, key)
+           for key, face in keys}  # face: the boundary a boundary row holds on (None: interior)
+    field_fns = [sp.lambdify(eqs.coords, f, "numpy") for f in case.fields(*eqs.coords)]
     return out, field_fns
 
 
