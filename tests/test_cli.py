@@ -128,10 +128,14 @@ def test_malformed_table1_data_exits_2(case, tmp_path, capsys):
 
 
 def membrane_scene(tmp_path, capsys, c_over_40, **scene):
+    """`run figure6` on the scenes of ``c_over_40`` alone: Figure 7's scenes, which the scan
+    solves first (`model.membrane.products.curvature_scan`), set to Figure 6's, so that the
+    scene solved is the case's (c = 0: the belt equation), not Figure 7's first."""
     cfg = {"membrane": copy.deepcopy(CONFIG["membrane"])}
     cfg["membrane"]["scene"].update(scene)
     cfg["membrane"]["numerics"].update(SMALL_MEMBRANE)
     cfg["membrane"]["figure6"] = {"tau_max": [scene.pop("tau_max", 1.5)], "c_over_40": c_over_40}
+    cfg["membrane"]["figure7"] = cfg["membrane"]["figure6"]
     return run(tmp_path, "figure6", cfg, capsys)
 
 
