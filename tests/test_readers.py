@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+import docs.performance as performance
 from docs import build
 from figures import figure4
 from figures.common import run
@@ -44,9 +45,17 @@ def set_cell(path: Path, row: int, column: int, value: str) -> None:
 
 
 @pytest.fixture
-def site(tmp_path) -> dict:
+def site(tmp_path, tmp_path_factory, monkeypatch) -> dict:
     """A results folder of the reference copies (the default configuration's tables), a
-    notebook, a figure, the rule graph and the configuration: what the site's build reads."""
+    notebook, a figure, the rule graph and the configuration: what the site's build reads.
+    The Performance page reads no job times (an empty logs folder, not the repository's) and
+    the committed benchmark data without its work–precision tables (`docs.performance`'s
+    root a copy of benchmarks/ without them: their figures take seconds to draw; the build
+    that succeeds in `test_the_site_is_swapped_in_only_when_the_build_succeeds` draws them)."""
+    root = tmp_path_factory.mktemp("root")  # not beside --out: the build leaves nothing there
+    shutil.copytree(ROOT / "benchmarks", root / "benchmarks",
+                    ignore=shutil.ignore_patterns("work_precision", "__pycache__"))
+    monkeypatch.setattr(performance, "ROOT", root)
     results = tmp_path / "results"
     shutil.copytree(REFERENCE, results, ignore=shutil.ignore_patterns(
         "*.yaml", "stress", "chart", "work_precision"))  # the timings' references hold no times
@@ -58,7 +67,8 @@ def site(tmp_path) -> dict:
     (results / "config.json").write_text(json.dumps(CONFIG))
     r = str(results)
     argv = ["--results", r, "--notebooks", f"{r}/notebooks", "--rulegraph", f"{r}/rulegraph.svg",
-            "--config", f"{r}/config.json", "--out", str(tmp_path / "site")]  # fmt: skip
+            "--config", f"{r}/config.json", "--logs", str(tmp_path / "logs"),
+            "--out", str(tmp_path / "site")]  # fmt: skip
     return {"results": results, "argv": argv, "out": tmp_path / "site"}
 
 
@@ -143,7 +153,10 @@ class FakeSphinx:
 @pytest.mark.parametrize("status", [1, 0])
 def test_the_site_is_swapped_in_only_when_the_build_succeeds(status, site, monkeypatch):
     """A Sphinx that fails (a corrupt notebook it cannot render) leaves the previous site as
-    it was, and no temporary folder; one that succeeds replaces it."""
+    it was, and no temporary folder; one that succeeds replaces it. The build that succeeds
+    stages every page from all the committed benchmark data (its work–precision figures)."""
+    if status == 0:
+        monkeypatch.setattr(performance, "ROOT", ROOT)
     site["out"].mkdir()
     (site["out"] / ".buildinfo").write_text("")
     (site["out"] / "index.html").write_text("previous site")
