@@ -47,6 +47,10 @@ def load_config() -> dict:
 def pytest_configure(config):
     config.addinivalue_line("markers", "products(*names): the tests reads these products of "
                             "the default configuration through product_table")  # fmt: skip
+    # xdist hands out the groups in the order of the items (pytest_collection_modifyitems:
+    # longest first) only without its own reordering, by number of tests per group
+    if hasattr(config.option, "loadscopereorder"):
+        config.option.loadscopereorder = False
 
 
 def shared_dir(tmp_path_factory) -> Path:
