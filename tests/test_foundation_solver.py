@@ -170,11 +170,12 @@ def test_truncated_modes_equal_the_untruncated_solve(nu_bar, symmetric):
     rhs = np.hstack([rhs, top + sign[:, None] * top[mirror] if symmetric else top])
     c, s = theta.modes().stencil(2 * np.pi / TRUNCATED[1])
     fast = TruncatedModeSolver(ms)
+    every_row = untruncated_mode_solve(ms, c, s, rhs)  # one LU per mode, read at either rows
     for rows_ in (rows, np.arange(ms.n2)):
         U = fast.solve(c, s, rhs, rows_)
         assert fast.folded is symmetric
         assert fast.depths.min() < TRUNCATED[2], "no mode was truncated"
-        ref = untruncated_mode_solve(ms, c, s, rhs, rows_)
+        ref = every_row[:, rows_]
         assert U.shape == ref.shape == (c.size, rows_.size, rhs.shape[1])
         rel = np.abs(U - ref).max() / np.abs(ref).max()
         assert rel < 1e-12, f"truncated and untruncated mode solves differ by {rel:.3g}"
