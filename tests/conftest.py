@@ -14,7 +14,8 @@
 Each is built by the first worker that asks for it, under a lock, and read by the others.
 The xdist groups (scripts/test runs ``pytest -n 2 --dist loadgroup``) are computed: a test
 runs in the group of its ``xdist_group`` mark, the tests reading ``product_table`` in one group
-(the worker waiting for the Snakemake run would be idle otherwise), else its module's; the
+(the worker waiting for the Snakemake run would be idle otherwise), else its module's, the
+modules of `EQUATION_MODULES` in one (each SymPy equation set is then built once); the
 groups are scheduled longest first by their durations in the last run (pytest's cache),
 groups never timed by their number of slow tests.
 """
@@ -36,6 +37,11 @@ import yaml
 
 ROOT = Path(__file__).parents[1]
 PRODUCTS_GROUP = "the workflow's products"
+EQUATIONS_GROUP = "the derived equation sets"
+# the modules that build the same SymPy equation sets (derivations/ caches them per process)
+EQUATION_MODULES = {f"tests/test_{name}.py" for name in (
+    "manufactured", "codegen", "membrane_derivation", "readings", "shell_derivation",
+    "foundation_derivation")}  # fmt: skip
 DURATIONS = "skin_fabric_friction/group_durations"  # pytest's cache: seconds per group
 
 
@@ -177,7 +183,8 @@ def group(item) -> str:
         return mark.args[0]
     if item.get_closest_marker("products") is not None:
         return PRODUCTS_GROUP
-    return item.nodeid.split("::")[0]
+    module = item.nodeid.split("::")[0]
+    return EQUATIONS_GROUP if module in EQUATION_MODULES else module
 
 
 def pytest_collection_modifyitems(config, items):
