@@ -41,6 +41,9 @@ def test_performance_page_builds_from_nothing_and_says_so(empty_root, tmp_path):
 
 
 def test_performance_page_draws_what_exists(empty_root, tmp_path):
+    """The job times, the fresh-clone history, a stress table and the committed work–precision
+    tables are drawn or tabled: of the latter the first scene each (a panel takes about a
+    second to draw; the site of the small workflow, tests/test_site.py, draws them whole)."""
     logs = tmp_path / "logs" / "benchmarks"
     for rule, seconds in (("foundation_grid_study", 184.0), ("figure", 3.5), ("docs", 20.0)):
         (logs / rule).mkdir(parents=True)
@@ -54,9 +57,19 @@ def test_performance_page_draws_what_exists(empty_root, tmp_path):
     stress.mkdir(parents=True)
     (stress / "membrane.csv").write_text(
         (ROOT / "tests" / "reference" / "stress" / "membrane.csv").read_text())
+    work_precision = empty_root / "benchmarks" / "results" / "work_precision"
+    work_precision.mkdir(parents=True)
+    for study in performance.STUDIES:
+        table = pd.read_csv(ROOT / "benchmarks" / "results" / "work_precision" / f"{study}.csv")
+        first = table[table["scene"] == table["scene"].iloc[0]]
+        first.to_csv(work_precision / f"{study}.csv", index=False)
     site = tmp_path / "site"
     site.mkdir()
     page = performance.page(tmp_path / "results", tmp_path / "logs", site)
+    for study in performance.STUDIES:
+        assert f"![work against precision, {study}, the committed benchmark](" in page, study
+    figures = sorted((site / "performance").glob("work_precision_*.png"))
+    assert len(figures) == 2 and all(f.stat().st_size > 1000 for f in figures), figures
     assert "3 jobs whose wall times sum to 208 s" in page
     assert page.index("| foundation_grid_study |") < page.index("| docs |")
     assert "![the longest jobs](performance/jobs.png)" in page

@@ -50,8 +50,8 @@ def site(tmp_path, tmp_path_factory, monkeypatch) -> dict:
     notebook, a figure, the rule graph and the configuration: what the site's build reads.
     The Performance page reads no job times (an empty logs folder, not the repository's) and
     the committed benchmark data without its work–precision tables (`docs.performance`'s
-    root a copy of benchmarks/ without them: their figures take seconds to draw; the build
-    that succeeds in `test_the_site_is_swapped_in_only_when_the_build_succeeds` draws them)."""
+    root a copy of benchmarks/ without them: their figures take seconds to draw; a scene of
+    each is drawn in tests/test_docs_pages.py)."""
     root = tmp_path_factory.mktemp("root")  # not beside --out: the build leaves nothing there
     shutil.copytree(ROOT / "benchmarks", root / "benchmarks",
                     ignore=shutil.ignore_patterns("work_precision", "__pycache__"))
@@ -153,10 +153,7 @@ class FakeSphinx:
 @pytest.mark.parametrize("status", [1, 0])
 def test_the_site_is_swapped_in_only_when_the_build_succeeds(status, site, monkeypatch):
     """A Sphinx that fails (a corrupt notebook it cannot render) leaves the previous site as
-    it was, and no temporary folder; one that succeeds replaces it. The build that succeeds
-    stages every page from all the committed benchmark data (its work–precision figures)."""
-    if status == 0:
-        monkeypatch.setattr(performance, "ROOT", ROOT)
+    it was, and no temporary folder; one that succeeds replaces it."""
     site["out"].mkdir()
     (site["out"] / ".buildinfo").write_text("")
     (site["out"] / "index.html").write_text("previous site")
