@@ -15,9 +15,10 @@ Each is built by the first worker that asks for it, under a lock, and read by th
 The xdist groups (scripts/test runs ``pytest -n 2 --dist loadgroup``) are computed: a test
 runs in the group of its ``xdist_group`` mark, the tests reading ``product_table`` in one group
 (the worker waiting for the Snakemake run would be idle otherwise), else its module's, the
-modules of `EQUATION_MODULES` in one (each SymPy equation set is then built once); the
-groups are scheduled longest first by their durations in the last run (pytest's cache),
-groups never timed by their number of slow tests.
+modules of `EQUATION_MODULES` in one (each SymPy equation set is then built once). The
+products' group is scheduled first (its Snakemake run takes seconds when the products are up
+to date, more when a change of the code made them stale), the others longest first by their
+durations in the last run (pytest's cache), groups never timed by their number of slow tests.
 """
 
 from __future__ import annotations
@@ -197,7 +198,8 @@ def pytest_collection_modifyitems(config, items):
     durations = cache.get(DURATIONS, {}) if cache is not None else {}
     slow = Counter(groups[id(i)] for i in items if i.get_closest_marker("slow") is not None)
     first = {g: i for i, g in enumerate(dict.fromkeys(groups.values()))}
-    rank = {g: (g not in durations, -durations.get(g, slow[g]), first[g]) for g in first}
+    rank = {g: (g != PRODUCTS_GROUP, g not in durations, -durations.get(g, slow[g]), first[g])
+            for g in first}  # fmt: skip
     items.sort(key=lambda item: rank[groups[id(item)]])
 
 
