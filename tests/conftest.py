@@ -14,9 +14,11 @@
 Each is built by the first worker that asks for it, under a lock, and read by the others.
 The xdist groups (scripts/test runs ``pytest -n 2 --dist loadgroup``) are computed: a test
 runs in the group of its ``xdist_group`` mark, the tests reading ``product_table`` in one group
-(the worker waiting for the Snakemake run would be idle otherwise), else its module's; the
-groups are scheduled longest first by their durations in the last run (pytest's cache),
-groups never timed by their number of slow tests.
+(the worker waiting for the Snakemake run would be idle otherwise), else its module's, the
+modules of `EQUATION_MODULES` in one (each SymPy equation set is then built once). The
+products' group is scheduled first (its Snakemake run takes seconds when the products are up
+to date, more when a change of the code made them stale), the others longest first by their
+durations in the last run (pytest's cache), groups never timed by their number of slow tests.
 """
 
 from __future__ import annotations
@@ -36,6 +38,11 @@ import yaml
 
 ROOT = Path(__file__).parents[1]
 PRODUCTS_GROUP = "the workflow's products"
+EQUATIONS_GROUP = "the derived equation sets"
+# the modules that build the same SymPy equation sets (derivations/ caches them per process)
+EQUATION_MODULES = {f"tests/test_{name}.py" for name in (
+    "manufactured", "codegen", "membrane_derivation", "readings", "shell_derivation",
+    "foundation_derivation")}  # fmt: skip
 DURATIONS = "skin_fabric_friction/group_durations"  # pytest's cache: seconds per group
 
 
@@ -47,6 +54,10 @@ def load_config() -> dict:
 def pytest_configure(config):
     config.addinivalue_line("markers", "products(*names): the tests reads these products of "
                             "the default configuration through product_table")  # fmt: skip
+    # xdist hands out the groups in the order of the items (pytest_collection_modifyitems:
+    # longest first) only without its own reordering, by number of tests per group
+    if hasattr(config.option, "loadscopereorder"):
+        config.option.loadscopereorder = False
 
 
 def shared_dir(tmp_path_factory) -> Path:
@@ -173,7 +184,8 @@ def group(item) -> str:
         return mark.args[0]
     if item.get_closest_marker("products") is not None:
         return PRODUCTS_GROUP
-    return item.nodeid.split("::")[0]
+    module = item.nodeid.split("::")[0]
+    return EQUATIONS_GROUP if module in EQUATION_MODULES else module
 
 
 def pytest_collection_modifyitems(config, items):
@@ -186,7 +198,8 @@ def pytest_collection_modifyitems(config, items):
     durations = cache.get(DURATIONS, {}) if cache is not None else {}
     slow = Counter(groups[id(i)] for i in items if i.get_closest_marker("slow") is not None)
     first = {g: i for i, g in enumerate(dict.fromkeys(groups.values()))}
-    rank = {g: (g not in durations, -durations.get(g, slow[g]), first[g]) for g in first}
+    rank = {g: (g != PRODUCTS_GROUP, g not in durations, -durations.get(g, slow[g]), first[g])
+            for g in first}  # fmt: skip
     items.sort(key=lambda item: rank[groups[id(item)]])
 
 
