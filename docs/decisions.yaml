@@ -456,6 +456,33 @@
   why: >-
     The same checks ran twice.
 
+- key: grid_study_in_forensics
+  title: The forensic trends read the grid study's solves of the sweep's ends
+  section: "3.3"
+  adopted: true
+  tried: >-
+    The forensic study of Figures 9–10 solved the thickest and the thinnest foundation of the
+    a₀ sweep on every grid of the grid study, which solved the same thickest foundation on the
+    same grids for Figure 9 and a middle one for Figure 10. Figure 10's grid study moved to
+    the thinnest foundation, with Figure 9's width sequence, and the forensic study reads both
+    ends from the grid study's table (`forensics.foundation.grid_study_table`, checked against
+    `foundation.grid_study` row by row), solving only what the table lacks.
+  measured:
+    - measure: "the forensic study's solves on the grid study's grids, per family (the rest: the figure grid's readings and the uniform grids)"
+      result: "165 s of its 228 s job (the figure-grid family 39 s, the uniform grids the rest)"
+      against: "the grid study's jobs, which solve the thickest end on the same grids: 67–83 s each"
+      how: "model.foundation.forensics._task per family, one process, OPENBLAS_NUM_THREADS=1, one run; the job time from a fresh reproduction's logs/benchmarks/"
+      when: 2026-12-25
+    - measure: results/forensics/foundation.csv read from the grid study's table
+      result: "every row and value equal to the table solved by the forensic job itself (largest relative difference 0)"
+      against: the previous fresh reproduction's table
+      how: "snakemake --cores 2, both tables compared by pandas"
+      when: 2026-12-25
+  why: >-
+    The same solves ran in two jobs. Reading them makes the forensic job wait for the grid
+    study, which the job priorities already run before it; Figure 10's error bars now come
+    from the other end of the sweep, and the site's verdicts were the same either way.
+
 - key: law8_reference
   title: "The work–precision reference grid is not timed as a method's"
   section: "2.3"
