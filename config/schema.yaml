@@ -324,6 +324,7 @@ properties:
       grid_study:
         description: "figure -> sequence name -> grids ([n_x_contact, n_theta_contact] or numerics overrides)"
         type: object
+        propertyNames: {enum: [figure8, figure9, figure10]}
         additionalProperties:
           type: object
           additionalProperties:

@@ -75,11 +75,10 @@ rule foundation_data_a0:
 GRID_STUDY_FIGURES = list(config["foundation"]["grid_study"])
 _SOLVES = {f: sum(len(g) for g in config["foundation"]["grid_study"][f].values())
            for f in GRID_STUDY_FIGURES}  # fmt: skip
-# PRIORITY["grid_study"] for the figure with the most solves, one less for each next (still
-# above the variants): the longest first
+# PRIORITY["grid_study"] for the figure with the most solves, one less for each next (at most
+# three figures, config/schema.yaml: still above the variants): the longest first
 GRID_STUDY_PRIORITY = {f: PRIORITY["grid_study"] - i for i, f in enumerate(
     sorted(GRID_STUDY_FIGURES, key=lambda f: -_SOLVES[f]))}  # fmt: skip
-assert min(GRID_STUDY_PRIORITY.values(), default=0) > PRIORITY["variants"]
 for _figure in GRID_STUDY_FIGURES:
     JOB_CONFIGS[f"grid_study/{_figure}"] = {"foundation": {**config["foundation"], "grid_study": {
         _figure: config["foundation"]["grid_study"][_figure]}}}  # fmt: skip

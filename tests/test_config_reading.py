@@ -49,6 +49,8 @@ BAD_YAML = {  # id: (the edit of config/config.yaml, the words of the one line)
                              "a path template holds {figure} only"),
     "fields_dir format spec": (("fields_dir: null", "fields_dir: 'x/{figure!r:>99999999}'"),
                                "a path template holds {figure} only"),
+    "grid study figure": (("    figure10:             # the", "    figure11:             # the"),
+                          "foundation.grid_study: 'figure11' is not one of"),
 }  # fmt: skip
 
 

@@ -176,32 +176,43 @@ def test_membrane_study_on_a_small_configuration():
 
 
 @pytest.mark.slow  # Figure 9 and the foundation's study on a coarse grid: about 10 s
-def test_foundation_study_reads_figure9s_solves_from_its_fields(tmp_path):
-    """With ``foundation.fields_dir`` holding the Figures 9-10 job's fields, the study reads
-    Figure 9's figure-grid solves from them (no solve: `solve_scene` is not called for them)
-    and its table is the one it makes solving them itself."""
-    import model.foundation.forensics as ff
-    from model.core.products import compute
-
+def coarse_foundation_config() -> dict:
+    """The configuration with a coarse foundation grid and a two-scene a₀ sweep."""
     cfg = copy.deepcopy(CONFIG)
     cfg["foundation"]["numerics"].update(n_x_contact=4, n_theta_contact=12, n_r=9,
                                          foundation_stretch=[2.0, 4.0], theta_width=0.05,
                                          balance_rtol=0.2)  # fmt: skip
-    cfg["foundation"]["figure9"]["a0"] = [0.25, 0.5]
+    cfg["foundation"]["figure9"]["a0"] = cfg["foundation"]["figure10"]["a0"] = [0.25, 0.5]
     cfg["forensics"]["foundation"]["uniform_grids"] = [[4, 12]]
+    return cfg
+
+
+def foundation_study_solving(cfg: dict, monkeypatch) -> tuple:
+    """(the foundation's forensic table of ``cfg`` from cold caches, the numerics of every
+    `solve_scene` call it made)."""
+    import model.foundation.forensics as ff
+    from model.core.products import compute
+
+    ff._study.cache_clear()
+    ff.solve_scene.cache_clear()
+    calls, real = [], ff.solve_scene
+    monkeypatch.setattr(ff, "solve_scene", lambda scene, num: calls.append(num)
+                        or real(scene, num))  # fmt: skip
+    return compute("forensics/foundation", cfg), calls
+
+
+def test_foundation_study_reads_figure9s_solves_from_its_fields(tmp_path, monkeypatch):
+    """With ``foundation.fields_dir`` holding the Figures 9-10 job's fields, the study reads
+    Figure 9's figure-grid solves from them (no solve: `solve_scene` is not called for them)
+    and its table is the one it makes solving them itself."""
+    from model.core.products import compute
+
+    cfg = coarse_foundation_config()
     cfg["foundation"]["grid_study"] = {}  # no grid-study grids: the figure grid's readings alone
     solved = compute("forensics/foundation", cfg)
     cfg["foundation"]["fields_dir"] = str(tmp_path / "{figure}")
     compute("figure9", cfg)  # writes the fields
-    ff._study.cache_clear()
-    ff.solve_scene.cache_clear()
-    calls = []
-    real = ff.solve_scene
-    ff.solve_scene = lambda scene, num: calls.append(num) or real(scene, num)
-    try:
-        read = compute("forensics/foundation", cfg)
-    finally:
-        ff.solve_scene = real
+    read, calls = foundation_study_solving(cfg, monkeypatch)
     assert all(num.limiting_variant == "printed" or num.theta_width is None for num in calls)
     assert len(calls) == 2 * 2  # the printed rows and the uniform grid, per a0
     pd.testing.assert_frame_equal(read, solved, check_exact=False, rtol=1e-12)
@@ -244,7 +255,7 @@ def test_grid_study_grids_are_named_and_solved_once():
 
 
 @pytest.mark.slow  # two grid studies and two forensic studies on coarse grids: about 10 s
-def test_foundation_study_reads_the_sweep_ends_from_the_grid_study(tmp_path):
+def test_foundation_study_reads_the_sweep_ends_from_the_grid_study(tmp_path, monkeypatch):
     """With ``forensics.foundation.grid_study_table`` naming the grid study's table, the
     sweep ends' solves on the study grids are read from it (`solve_scene` is not called on
     a study grid) and the study's table is the one it makes solving them itself; a table of
@@ -254,27 +265,15 @@ def test_foundation_study_reads_the_sweep_ends_from_the_grid_study(tmp_path):
     from model.core.products import compute
     from model.foundation.products import grid_study
 
-    cfg = copy.deepcopy(CONFIG)
-    cfg["foundation"]["numerics"].update(n_x_contact=4, n_theta_contact=12, n_r=9,
-                                         foundation_stretch=[2.0, 4.0], theta_width=0.05,
-                                         balance_rtol=0.2)  # fmt: skip
-    cfg["foundation"]["figure9"]["a0"] = cfg["foundation"]["figure10"]["a0"] = [0.25, 0.5]
-    cfg["forensics"]["foundation"]["uniform_grids"] = [[4, 12]]
-    cfg["foundation"]["grid_study"] = {f: {"x": [[4, 12], [6, 12]], "r": [{"n_r": 9}, {"n_r": 11}]}
-                                       for f in ("figure8", "figure9", "figure10")}
+    cfg = coarse_foundation_config()
+    cfg["foundation"]["grid_study"] = {f: {"x": [[4, 12], [6, 12]],
+                                           "r": [{"n_r": 9}, {"n_r": 11}]}
+                                       for f in ("figure8", "figure9", "figure10")}  # fmt: skip
     solved = compute("forensics/foundation", cfg)
     table = tmp_path / "foundation_grid_study.csv"
     write_csv(grid_study(cfg), table)
     cfg["forensics"]["foundation"]["grid_study_table"] = str(table)
-    ff._study.cache_clear()
-    ff.solve_scene.cache_clear()
-    calls = []
-    real = ff.solve_scene
-    ff.solve_scene = lambda scene, num: calls.append(num) or real(scene, num)
-    try:
-        read = compute("forensics/foundation", cfg)
-    finally:
-        ff.solve_scene = real
+    read, calls = foundation_study_solving(cfg, monkeypatch)
     study = {ff.numerics(cfg, "figure9", **g) for g in ff.study_grids(cfg).values()}
     assert len(study) == 2 and calls and not study & set(calls)
     pd.testing.assert_frame_equal(read, solved, check_exact=False, rtol=1e-12)

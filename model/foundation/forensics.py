@@ -257,6 +257,13 @@ def read_rows(cfg: dict, family: str, solves: dict) -> list[dict] | None:
                                           for k in GRID_MEASURES}, solves[(scene, num)])]
 
 
+def read_families(cfg: dict) -> dict[str, list[dict] | None]:
+    """{family of `families`: its rows read from the grid study's table (`read_rows`), or None
+    where it is solved}."""
+    solves = grid_study_solves(cfg)
+    return {f: read_rows(cfg, f, solves) for f in families(cfg)}
+
+
 def family_grid(cfg: dict, family: str) -> tuple:
     """(numerics, the a₀ sweep solved on them, the configuration key that sets the grid) of a
     task family of `families`."""
@@ -277,8 +284,7 @@ def require_memory(cfg: dict, todo: list[str] | None = None) -> None:
     (`model.core.resources`): one that does not fit is refused, naming its family and the key
     that sets it."""
     if todo is None:
-        solves = grid_study_solves(cfg)
-        todo = [f for f in families(cfg) if read_rows(cfg, f, solves) is None]
+        todo = [f for f, rows in read_families(cfg).items() if rows is None]
     for family in todo:
         num, sweep, key = family_grid(cfg, family)
         for _, scene in sweep:
@@ -318,8 +324,7 @@ def grid_kind(reading: str) -> str:
 def _study(cfg_json: str) -> pd.DataFrame:
     """Every row, the costliest tasks run first, the rows in the order of the configuration."""
     cfg = json.loads(cfg_json)
-    solves = grid_study_solves(cfg)
-    results = {f: read_rows(cfg, f, solves) for f in families(cfg)}
+    results = read_families(cfg)
     todo = [f for f, rows in results.items() if rows is None]
     require_memory(cfg, todo)
     results.update(zip(todo, run_all(_task, [(cfg_json, f) for f in todo]), strict=True))

@@ -210,7 +210,7 @@ def study_grid(entry) -> dict:
 
 
 # the grid study's scene of each figure, by its place in the figure's scan: Figure 8's stiffest
-# foundation (Ē = 100); the two ends of the a₀ sweep that Figures 9 and 10 share, the thickest
+# foundation (its last Ē); the two ends of the a₀ sweep that Figures 9 and 10 share, the thickest
 # foundation for Figure 9 and the thinnest for Figure 10, whose solves the forensic study's
 # trends with thickness read (`model.foundation.forensics`)
 STUDY_SCENE = {"figure8": -1, "figure9": 0, "figure10": -1}
