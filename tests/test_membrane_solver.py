@@ -45,6 +45,26 @@ def test_jacobian_matches_finite_differences(friction):
     assert np.max(np.abs(fd - jv)) < 1e-6 * np.max(np.abs(jv))
 
 
+@pytest.mark.parametrize("symmetric", [True, False])
+def test_collocation_jacobian_is_the_sparse_one_filled_in(symmetric):
+    """The dense collocation Jacobian, assembled from each direction's entries and ∂₁∂₂ whole
+    into the bordered matrix (`model.core.operator.derivative_rows`), equals the CSR one of
+    the same operator, entry by entry, and the finite differences of the residual."""
+    num = Numerics(n1=13, n2=9, accuracy="spectral", symmetric=symmetric)
+    prob = MembraneProblem(replace(BASE, c=0.1), num)
+    sol = prob.solve()
+    X = np.concatenate([sol.U, [sol.nu_F, sol.slack]])
+    dense = prob.full_jacobian(X)
+    prob.spectral = False  # the same rows through the CSR path
+    sparse = prob.full_jacobian(X).toarray()
+    prob.spectral = True
+    assert np.max(np.abs(dense - sparse)) <= 1e-13 * np.max(np.abs(sparse))
+    v = np.random.default_rng(2).standard_normal(X.size) * np.concatenate(
+        [np.full(sol.U.size, 1e-4), [1e-2, 1e-3]])
+    fd = (prob.full_residual(X + 1e-3 * v) - prob.full_residual(X - 1e-3 * v)) / 2e-3
+    assert np.max(np.abs(fd - dense @ v)) < 1e-6 * np.max(np.abs(dense @ v))
+
+
 def test_bordered_jacobian_is_nonsingular_at_the_solution():
     prob = MembraneProblem(BASE, COARSE)
     sol = prob.solve()

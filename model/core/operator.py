@@ -18,6 +18,8 @@ weights w), and the caller borders J with them, e.g.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import scipy.sparse as sps
 
@@ -31,6 +33,24 @@ def equation_position(module, key: str) -> int:
         if key in group:
             return group.index(key)
     raise KeyError(f"{module.NAME} has no equation {key!r}")
+
+
+SPARSE_FILL = 0.25  # `derivative_rows`: D_m[nodes, :] kept as its entries below this fill
+
+
+@functools.lru_cache(maxsize=128)  # about two grids' node sets and directions
+def _rows(grid: Grid, index: tuple, nodes: bytes):
+    D = grid.derivative(index)[np.frombuffer(nodes, dtype=np.intp), :].tocoo()
+    D.sum_duplicates()
+    if D.nnz > SPARSE_FILL * D.shape[0] * D.shape[1]:
+        return None
+    return D.row, D.col, D.data
+
+
+def derivative_rows(grid: Grid, index: tuple, nodes: np.ndarray):
+    """(row, column, value) of the entries of D_m[nodes, :] (each once), or None when more than
+    `SPARSE_FILL` of it is filled (dense: add it whole); cached per grid, m and node set."""
+    return _rows(grid, index, np.asarray(nodes, dtype=np.intp).tobytes())
 
 
 class DiscreteOperator:
@@ -114,18 +134,29 @@ class DiscreteOperator:
         ``jets`` = ``self.jets(U)`` if already computed."""
         return self._call(key, "residual", U, nodes, params, jets)
 
-    def jacobian(self, key: str, U, nodes, params=None, jets=None, dense: bool = False):
+    def jacobian(self, key: str, U, nodes, params=None, jets=None, dense: bool = False,
+                 out: np.ndarray | None = None):
         """∂(residual key at nodes)/∂U = Σ_m diag(∂R/∂jet_m) D_m[nodes, :], per unknown block:
         CSR, or with ``dense`` an ndarray (for collocation, whose D_m are dense: assembling
-        them sparse costs more than the dense LU, measured 0.17 s against 0.04 s on 49x25)."""
+        them sparse costs more than the dense LU, measured 0.17 s against 0.04 s on 49x25),
+        added into ``out`` (zeros of shape (len(nodes), size), e.g. rows of a bordered matrix)
+        when given. A D_m of one direction (D₁ ⊗ I, I ⊗ D₂) has a row's nodes of that line only,
+        so its entries are added alone (`derivative_rows`); only ∂₁∂₂ fills every column."""
         nodes = np.asarray(nodes)
         coeffs = self._call(key, "jacobian", U, nodes, params, jets)
         if dense:
-            out = np.zeros((len(nodes), self.size))
+            out = np.zeros((len(nodes), self.size)) if out is None else out
+            n = self.grid.size
             for name, c in coeffs.items():
                 k, index = self._jet_of[name]
-                cols = slice(k * self.grid.size, (k + 1) * self.grid.size)
-                out[:, cols] += np.asarray(c)[:, None] * self.grid.dense_derivative(index)[nodes]
+                c = np.asarray(c)
+                rows = derivative_rows(self.grid, index, nodes)
+                if rows is None:  # a mixed derivative of collocation: every entry
+                    out[:, k * n : (k + 1) * n] += c[:, None] * self.grid.dense_derivative(
+                        index)[nodes]  # fmt: skip
+                else:
+                    r, col, v = rows
+                    out[r, k * n + col] += c[r] * v
             return out
         blocks = [None] * self.n_unknowns
         for name, c in coeffs.items():

@@ -36,6 +36,7 @@ Newton's method on the bordered sparse Jacobian [[J, ∂F/∂ν_F, w], [G, 0, 0]
 
 from __future__ import annotations
 
+import functools
 import importlib
 import math
 from dataclasses import dataclass, field
@@ -97,6 +98,19 @@ def equations_module(variant: str, friction: str = "law8"):
     return _MODULES[key]
 
 
+@functools.lru_cache(maxsize=16)
+def _symmetry_rows(grid: Grid):
+    """(∂₁ on the nodes of x¹ = l/2 off its ends, the Jacobian of the rows u¹ = 0 (there,
+    ends included) and ∂₁u² = 0): constant, made once per grid; dense for collocation."""
+    n = grid.size
+    u1, d1u2 = grid.where(x1="max"), grid.where(x1="max", x2="interior")
+    d1 = grid.derivative((0,))[d1u2, :]
+    rows = [sps.hstack([sps.identity(n, format="csr")[u1, :], sps.csr_matrix((len(u1), n))]),
+            sps.hstack([sps.csr_matrix((len(d1u2), n)), d1])]
+    return d1, ([r.toarray() for r in rows] if grid.accuracy == SPECTRAL
+                else [sps.csr_matrix(r) for r in rows])
+
+
 class MembraneProblem:
     """The discrete bordered system for one scene on one grid (see module docstring)."""
 
@@ -139,7 +153,7 @@ class MembraneProblem:
             self.blocks += [(nodes, "free_normal"), (nodes, "free_shear")]
         if self.num.symmetric:  # u1 = 0 on x1 = l/2 (corners included), d1 u2 = 0
             self.sym_u1, self.sym_d1u2 = g.where(x1="max"), g.where(x1="max", **inner2)
-            self._symmetry_rows()
+            self._sym_d1, self._sym_jacobian = _symmetry_rows(g)
         self.weights = grid_weights(g.axes, self.num.accuracy, self.jacobians)
         self.edge_weights = axis_weights(g.axes[0], self.num.accuracy,  # along x1
                                          self.jacobians and self.jacobians[0])
@@ -155,14 +169,6 @@ class MembraneProblem:
         self.slack_column = np.concatenate(slack + ([np.zeros(len(self.sym_u1) +
                                                               len(self.sym_d1u2))]
                                                     if self.num.symmetric else []))
-
-    def _symmetry_rows(self):
-        """The rows u¹ = 0 and ∂₁u² = 0 on x¹ = l/2 and their Jacobian (constant: made once)."""
-        n, u1, d1u2 = self.grid.size, self.sym_u1, self.sym_d1u2
-        self._sym_d1 = self.grid.derivative((0,))[d1u2, :]
-        rows = [sps.hstack([sps.identity(n, format="csr")[u1, :], sps.csr_matrix((len(u1), n))]),
-                sps.hstack([sps.csr_matrix((len(d1u2), n)), self._sym_d1])]
-        self._sym_jacobian = [r.toarray() for r in rows] if self.spectral else rows
 
     # -- the gauge ----------------------------------------------------------------------
     def _gauge_row(self, node=None) -> sps.csr_matrix:
@@ -186,22 +192,33 @@ class MembraneProblem:
         return sps.csr_matrix(row[None, :])
 
     # -- residual and Jacobian ----------------------------------------------------------
-    def _pde(self, U, nu_F, jacobian: bool):
+    def _pde(self, U, nu_F, jacobian: bool, border: int = 0):
+        """The PDE rows F at (U, ν_F), and with ``jacobian`` ∂F/∂U: CSR, or for collocation
+        the dense (n + border)² matrix whose first n rows and columns hold it (n unknowns; the
+        border zero, for the caller)."""
         p = {"nu_F": nu_F}
         jets = self._jets(U)
         F = [self.op.residual(k, U, n, p, jets) for n, k in self.blocks]
-        dense = self.spectral
-        J = ([self.op.jacobian(k, U, n, p, jets, dense=dense) for n, k in self.blocks] if jacobian
-             else None)  # fmt: skip
         if self.num.symmetric:
             F.append(U[self.sym_u1])
             F.append(self._sym_d1 @ U[self.grid.size :])
-            if jacobian:
-                J += self._sym_jacobian
         F = np.concatenate(F)
         if not jacobian:
             return F
-        return F, (np.vstack(J) if dense else sps.vstack(J, format="csr"))
+        if not self.spectral:
+            J = [self.op.jacobian(k, U, n, p, jets) for n, k in self.blocks]
+            if self.num.symmetric:
+                J += self._sym_jacobian
+            return F, sps.vstack(J, format="csr")
+        size = self.op.size
+        J, start = np.zeros((size + border, size + border)), 0
+        for n, k in self.blocks:
+            self.op.jacobian(k, U, n, p, jets, dense=True, out=J[start : start + len(n), :size])
+            start += len(n)
+        for rows in self._sym_jacobian if self.num.symmetric else ():
+            J[start : start + len(rows), :size] = rows
+            start += len(rows)
+        return F, J
 
     def pde_nu_column(self, U, nu_F, F=None):
         """∂F/∂ν_F = F(U, ν_F + 1) − F(U, ν_F): exact, F is affine in ν_F (the friction term
@@ -255,16 +272,16 @@ class MembraneProblem:
         """The bordered Jacobian at X (see the module docstring): CSC, or an ndarray for
         collocation."""
         U, nu_F, lam = self._split(X)
-        F_pde, J = self._pde(U, nu_F, True)
+        n = self.op.size
+        F_pde, J = self._pde(U, nu_F, True, border=2 if self.use_balance else 1)
         col = self.pde_nu_column(U, nu_F, F_pde)[:, None]
         if self.spectral:
-            gauge = self.gauge_row.toarray()
-            if not self.use_balance:
-                return np.block([[J, col], [gauge, np.zeros((1, 1))]])
-            bU, bnu = self.balance_gradient(U, nu_F)
-            return np.block([[J, col, self.slack_column[:, None]],
-                             [gauge, np.zeros((1, 2))],
-                             [bU[None, :], np.array([[bnu, 0.0]])]])  # fmt: skip
+            J[:n, n] = col[:, 0]
+            J[n, :n] = self.gauge_row.toarray()[0]
+            if self.use_balance:
+                J[:n, n + 1] = self.slack_column
+                J[n + 1, :n], J[n + 1, n] = self.balance_gradient(U, nu_F)
+            return J
         if self.use_balance:
             bU, bnu = self.balance_gradient(U, nu_F)
             return sps.bmat(
