@@ -42,14 +42,13 @@ SPARSE_FILL = 0.25  # `derivative_rows`: D_m[nodes, :] kept as its entries below
 def _rows(grid: Grid, index: tuple, nodes: bytes):
     D = grid.derivative(index)[np.frombuffer(nodes, dtype=np.intp), :].tocoo()
     D.sum_duplicates()
-    if D.nnz > SPARSE_FILL * D.shape[0] * D.shape[1]:
-        return None
-    return D.row, D.col, D.data
+    return D.row, D.col, D.data, D.nnz > SPARSE_FILL * D.shape[0] * D.shape[1]
 
 
 def derivative_rows(grid: Grid, index: tuple, nodes: np.ndarray):
-    """(row, column, value) of the entries of D_m[nodes, :] (each once), or None when more than
-    `SPARSE_FILL` of it is filled (dense: add it whole); cached per grid, m and node set."""
+    """(row, column, value, filled) of the entries of D_m[nodes, :] (each once, row-major);
+    ``filled``: more than `SPARSE_FILL` of it is (dense: add it whole); cached per grid, m and
+    node set."""
     return _rows(grid, index, np.asarray(nodes, dtype=np.intp).tobytes())
 
 
@@ -141,7 +140,8 @@ class DiscreteOperator:
         them sparse costs more than the dense LU, measured 0.17 s against 0.04 s on 49x25),
         added into ``out`` (zeros of shape (len(nodes), size), e.g. rows of a bordered matrix)
         when given. A D_m of one direction (D₁ ⊗ I, I ⊗ D₂) has a row's nodes of that line only,
-        so its entries are added alone (`derivative_rows`); only ∂₁∂₂ fills every column."""
+        so its entries are added alone (`derivative_rows`); only ∂₁∂₂ fills every column. The
+        CSR matrix is made at once from every D_m's entries (duplicates summed)."""
         nodes = np.asarray(nodes)
         coeffs = self._call(key, "jacobian", U, nodes, params, jets)
         if dense:
@@ -150,21 +150,25 @@ class DiscreteOperator:
             for name, c in coeffs.items():
                 k, index = self._jet_of[name]
                 c = np.asarray(c)
-                rows = derivative_rows(self.grid, index, nodes)
-                if rows is None:  # a mixed derivative of collocation: every entry
+                r, col, v, filled = derivative_rows(self.grid, index, nodes)
+                if filled:  # a mixed derivative of collocation: every entry
                     out[:, k * n : (k + 1) * n] += c[:, None] * self.grid.dense_derivative(
                         index)[nodes]  # fmt: skip
                 else:
-                    r, col, v = rows
                     out[r, k * n + col] += c[r] * v
             return out
-        blocks = [None] * self.n_unknowns
+        rows, cols, values = [], [], []
         for name, c in coeffs.items():
             k, index = self._jet_of[name]
-            term = sps.diags(c) @ self.grid.derivative(index)[nodes, :]
-            blocks[k] = term if blocks[k] is None else blocks[k] + term
-        empty = sps.csr_matrix((len(nodes), self.grid.size))
-        return sps.hstack([empty if b is None else b for b in blocks], format="csr")
+            r, col, v, _ = derivative_rows(self.grid, index, nodes)
+            rows.append(r)
+            cols.append(col + k * self.grid.size)
+            values.append(np.asarray(c)[r] * v)
+        if not rows:
+            return sps.csr_matrix((len(nodes), self.size))
+        return sps.csr_matrix((np.concatenate(values), (np.concatenate(rows),
+                                                        np.concatenate(cols))),
+                              shape=(len(nodes), self.size))  # fmt: skip
 
 
 class System:
