@@ -22,6 +22,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 import foundation_benchmark  # noqa: E402
 import foundation_grid_study  # noqa: E402
 import fresh_clone  # noqa: E402
+import job_commits  # noqa: E402
 import membrane_products  # noqa: E402
 import mode_solver_benchmark  # noqa: E402
 import skips  # noqa: E402
@@ -76,6 +77,10 @@ CASES = {  # id: (command, argv with {name} for inputs, the words the message mu
     "grid study out": (foundation_grid_study.main, ["--out", "{plain}/g.csv"], "--out = "),
     "grid study grids": (foundation_grid_study.main, ["--out", "{dir}/g.csv", "--grids=x"],
                          "--grids 'x'"),  # fmt: skip
+    "job baseline": (job_commits.main, ["figure3", "--baseline", "nocommit", "--config",
+                                        "{plain}"], "--baseline = 'nocommit'"),  # fmt: skip
+    "job config": (job_commits.main, ["figure3", "--baseline", "HEAD", "--config",
+                                      "{dir}/none.json"], "--config = "),  # fmt: skip
     "mode shapes": (mode_solver_benchmark.main, ["--shapes", "9x25"], "--shapes entry '9x25'"),
     "mode width": (mode_solver_benchmark.main, ["--shapes", "9x25x9", "--theta-width", "nan"],
                    "cluster width nan"),  # fmt: skip
