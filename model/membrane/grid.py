@@ -15,10 +15,12 @@ fixed order: its error falls as a high power of 1/n set by the corner singularit
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
 import scipy.linalg as sla
+import scipy.sparse as sps
 import scipy.sparse.linalg as spla
 
 from model.core import chebyshev
@@ -41,6 +43,20 @@ def membrane_grid(scene: Scene, num: Numerics) -> tuple[Grid, tuple | None]:
     x1, jac1 = sine_map(0.0, upper1, n1, s1, half=num.symmetric)
     x2, jac2 = sine_map(-math.pi / 2, scene.end, num.n2, s2)
     return Grid(lower, upper, shape, nodes=(x1, x2), accuracy=num.accuracy), (jac1, jac2)
+
+
+@functools.lru_cache(maxsize=16)
+def symmetry_rows(grid: Grid):
+    """The half domain's symmetry rows u¹ = 0 (on x¹ = l/2, ends included) and ∂₁u² = 0 (off
+    its ends): (∂₁ at the latter nodes, the rows' Jacobian), constant, made once per grid;
+    dense for collocation."""
+    n = grid.size
+    u1, d1u2 = grid.where(x1="max"), grid.where(x1="max", x2="interior")
+    d1 = grid.derivative((0,))[d1u2, :]
+    rows = [sps.hstack([sps.identity(n, format="csr")[u1, :], sps.csr_matrix((len(u1), n))]),
+            sps.hstack([sps.csr_matrix((len(d1u2), n)), d1])]
+    return d1, ([r.toarray() for r in rows] if grid.accuracy == SPECTRAL
+                else [sps.csr_matrix(r) for r in rows])
 
 
 class DenseLU:

@@ -3,6 +3,7 @@ solver (`Numerics`), each checked before any solve."""
 
 from __future__ import annotations
 
+import importlib
 import math
 from dataclasses import dataclass
 
@@ -144,3 +145,16 @@ class Numerics:
         require_positive("eps", self.eps)
         require_positive("newton_tol", self.newton_tol)
         return self
+
+
+_MODULES = {}
+
+
+def equations_module(variant: str, friction: str = "law8"):
+    """The generated module: ``membrane_<variant>_regularised`` (law (8) with (6)–(7)) or the
+    kinetic reading ``membrane_<variant>_kinetic``."""
+    key = (variant, friction)
+    if key not in _MODULES:
+        suffix = "regularised" if friction == "law8" else "kinetic"
+        _MODULES[key] = importlib.import_module(f"model.generated.membrane_{variant}_{suffix}")
+    return _MODULES[key]

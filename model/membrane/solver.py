@@ -6,7 +6,7 @@ Unknowns: the residual displacement (u¹, u²) on an n1 × n2 node grid over (0,
 The scheme and its nodes: `model.membrane.grid` (finite differences of ``accuracy`` 2 or 4
 on uniform or graded nodes, or Chebyshev collocation).
 Rows (all from the generated module of `derivations.membrane` or `derivations.membrane_kinetic`,
-see `equations_module`):
+see `model.membrane.scene.equations_module`):
 
 - interior nodes: the two tangential equations (2) with f³ from (3) and the friction: the
   kinetic reading f^β = −ν_F f³ v^β/|v| against the sliding velocity v = (0, V/ψ₂) (default),
@@ -36,8 +36,6 @@ Newton's method on the bordered sparse Jacobian [[J, ∂F/∂ν_F, w], [G, 0, 0]
 
 from __future__ import annotations
 
-import functools
-import importlib
 import math
 from dataclasses import dataclass, field
 
@@ -48,8 +46,8 @@ from model.core.errors import ConvergenceError, ParameterError
 from model.core.fd import SPECTRAL, Grid
 from model.core.operator import DiscreteOperator
 from model.core.quadrature import axis_weights, grid_weights
-from model.membrane.grid import factorise, membrane_grid
-from model.membrane.scene import Numerics, Scene
+from model.membrane.grid import factorise, membrane_grid, symmetry_rows
+from model.membrane.scene import Numerics, Scene, equations_module
 
 CHORD_RATE = 0.1  # a stored factorisation is reused while max|F| falls at least this fast
 ROUNDOFF_NU, ROUNDOFF_STEP = 1e-10, 1e-8  # steps |Δν_F| and max|ΔU|/max|U| below these that
@@ -83,32 +81,6 @@ class Solution:
         """The generated extra ``extra_<name>`` (e.g. ``f3``, ``strain_12``) at every node."""
         nodes = np.arange(self.grid.size)
         return self.op.residual(f"extra_{name}", self.U, nodes, {"nu_F": self.nu_F})
-
-
-_MODULES = {}
-
-
-def equations_module(variant: str, friction: str = "law8"):
-    """The generated module: ``membrane_<variant>_regularised`` (law (8) with (6)–(7)) or the
-    kinetic reading ``membrane_<variant>_kinetic``."""
-    key = (variant, friction)
-    if key not in _MODULES:
-        suffix = "regularised" if friction == "law8" else "kinetic"
-        _MODULES[key] = importlib.import_module(f"model.generated.membrane_{variant}_{suffix}")
-    return _MODULES[key]
-
-
-@functools.lru_cache(maxsize=16)
-def _symmetry_rows(grid: Grid):
-    """(∂₁ on the nodes of x¹ = l/2 off its ends, the Jacobian of the rows u¹ = 0 (there,
-    ends included) and ∂₁u² = 0): constant, made once per grid; dense for collocation."""
-    n = grid.size
-    u1, d1u2 = grid.where(x1="max"), grid.where(x1="max", x2="interior")
-    d1 = grid.derivative((0,))[d1u2, :]
-    rows = [sps.hstack([sps.identity(n, format="csr")[u1, :], sps.csr_matrix((len(u1), n))]),
-            sps.hstack([sps.csr_matrix((len(d1u2), n)), d1])]
-    return d1, ([r.toarray() for r in rows] if grid.accuracy == SPECTRAL
-                else [sps.csr_matrix(r) for r in rows])
 
 
 class MembraneProblem:
@@ -153,7 +125,7 @@ class MembraneProblem:
             self.blocks += [(nodes, "free_normal"), (nodes, "free_shear")]
         if self.num.symmetric:  # u1 = 0 on x1 = l/2 (corners included), d1 u2 = 0
             self.sym_u1, self.sym_d1u2 = g.where(x1="max"), g.where(x1="max", **inner2)
-            self._sym_d1, self._sym_jacobian = _symmetry_rows(g)
+            self._sym_d1, self._sym_jacobian = symmetry_rows(g)
         self.weights = grid_weights(g.axes, self.num.accuracy, self.jacobians)
         self.edge_weights = axis_weights(g.axes[0], self.num.accuracy,  # along x1
                                          self.jacobians and self.jacobians[0])
