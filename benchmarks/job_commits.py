@@ -6,7 +6,8 @@ machine.
     python benchmarks/job_commits.py --baseline COMMIT [--commit HEAD] --config CFG
         [--repeats 3] [--out CSV] PRODUCT [PRODUCT ...]
 
-CFG is a job's configuration file (results/config/<job>.json); both commits must read it.
+CFG is a job's configuration file (results/config/<job>.json); both commits must read it, and
+each worktree reads this repository's results/ (the inputs of a job that reads products).
 Prints each run, the medians and their ratio, and per numeric column of each product the
 largest relative difference between the two commits' tables (0: the same numbers); ``--out``
 writes the runs (commit, products, run, seconds, machine, blas_kernel). Run from the
@@ -99,6 +100,7 @@ def main(argv=None) -> int:
         for label, commit in (("baseline", args.baseline), ("measured", args.commit)):
             trees[label] = parent / label
             shas[label] = worktree(commit, trees[label])
+            (trees[label] / "results").symlink_to(ROOT / "results")  # the inputs the job reads
             outs[label] = [parent / f"{label}_{p.replace('/', '_')}.csv" for p in args.products]
         rows = []
         for repeat in range(args.repeats):
@@ -119,6 +121,9 @@ def main(argv=None) -> int:
             print(f"{product}: largest relative difference per column {worst or 'none: equal'}")
         if args.out:
             write_csv(table, args.out)
+    except RuntimeError as failure:
+        print(f"error: {failure}", file=sys.stderr)
+        return 1
     finally:
         for tree in trees.values():
             subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=ROOT,
