@@ -12,13 +12,23 @@
   copy (`copy_of`).
 
 Each is built by the first worker that asks for it, under a lock, and read by the others.
+The small workflow, the longest setup of the suite (every job of the workflow, on both
+cores), is started in the background as soon as a worker's first test sets up, when a
+selected test reads it (`small_workflow_started`): the workers run the tests that do not read
+it meanwhile and fill the core its jobs leave idle (its local job configurations at the
+start, the site build at the end run alone), instead of one worker building it and the other
+waiting for it from its first test that reads it.
+
 The xdist groups (scripts/test runs ``pytest -n 2 --dist loadgroup``) are computed: a test
 runs in the group of its ``xdist_group`` mark, the tests reading ``product_table`` in one group
 (the worker waiting for the Snakemake run would be idle otherwise), else its module's, the
-modules of `EQUATION_MODULES` in one (each SymPy equation set is then built once). The
-products' group is scheduled first (its Snakemake run takes seconds when the products are up
-to date, more when a change of the code made them stale), the others longest first by their
-durations in the last run (pytest's cache), groups never timed by their number of slow tests.
+modules of `EQUATION_MODULES` in one (each SymPy equation set is then built once); a module's
+tests that read the small workflow are a group of their own (`SMALL_GROUP`, in file order:
+test_workflow.py edits its copy test after test). The products' group is scheduled first (its
+Snakemake run takes seconds when the products are up to date, more when a change of the code
+made them stale), the groups reading the small workflow last (by then it is built), each part
+longest first by its durations in the last run (pytest's cache), groups never timed by their
+number of slow tests.
 """
 
 from __future__ import annotations
@@ -27,8 +37,10 @@ import fcntl
 import io
 import os
 import shutil
+import signal
 import subprocess
 import sys
+import threading
 from collections import Counter
 from pathlib import Path
 
@@ -44,6 +56,7 @@ EQUATION_MODULES = {f"tests/test_{name}.py" for name in (
     "manufactured", "codegen", "membrane_derivation", "readings", "shell_derivation",
     "foundation_derivation")}  # fmt: skip
 DURATIONS = "skin_fabric_friction/group_durations"  # pytest's cache: seconds per group
+SMALL_GROUP = "{module} on the small workflow"
 
 
 def load_config() -> dict:
@@ -68,20 +81,32 @@ def shared_dir(tmp_path_factory) -> Path:
 
 def once(tmp_path_factory, name: str, build) -> str:
     """``build()`` (returning "ok" or what failed) run once per pytest run whatever the
-    number of workers; its result."""
+    number of workers (and threads: `small_workflow_started`); its result, when it is done."""
     shared = shared_dir(tmp_path_factory)
     done = shared / f"{name}.done"
-    with open(shared / f"{name}.lock", "w") as lock:
+    with open(shared / f"{name}.lock", "w") as lock:  # a lock per open file: per thread
         fcntl.flock(lock, fcntl.LOCK_EX)
         if not done.exists():
             done.write_text(build())
     return done.read_text()
 
 
-def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
-    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
-    return subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", *args],
-                          cwd=workdir, capture_output=True, text=True, env=env)  # fmt: skip
+_running: list[subprocess.Popen] = []  # the Snakemake runs of this process, while they run
+
+
+def snakemake(workdir: Path, *args: str, environ=None) -> subprocess.CompletedProcess:
+    """Snakemake on 2 cores in ``workdir``, in ``environ`` (default: this process's)."""
+    environ = dict(os.environ if environ is None else environ)
+    env = {**environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{environ['PATH']}"}
+    command = [sys.executable, "-m", "snakemake", "--cores", "2", *args]
+    with subprocess.Popen(command, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                          text=True, env=env) as proc:  # fmt: skip
+        _running.append(proc)
+        try:
+            out, err = proc.communicate()
+        finally:
+            _running.remove(proc)
+    return subprocess.CompletedProcess(command, proc.returncode, out, err)
 
 
 def outcome(result: subprocess.CompletedProcess, what: str) -> str:
@@ -144,25 +169,55 @@ def product_table(request, tmp_path_factory):
 SMALL_TARGETS = ("all", "docs", "benchmarks")
 
 
+def small_repo(tmp_path_factory) -> Path:
+    return shared_dir(tmp_path_factory) / "small_workflow" / "repo"
+
+
+def build_small_workflow(repo: Path, environ=None) -> str:
+    """The small workflow built in a scratch copy ``repo`` (Snakemake run in ``environ``):
+    "ok" or what failed."""
+    from scratch import scratch_copy
+    from small_config import CONTACT_ANGLE_DEG, small_config
+
+    scratch_copy(repo.parent)
+    cfg = small_config()
+    cfg["experiment"]["contact_angle_deg"] = CONTACT_ANGLE_DEG
+    (repo / "small.yaml").write_text(yaml.safe_dump(cfg))
+    done = snakemake(repo, *SMALL_TARGETS, "--configfile", "small.yaml", environ=environ)
+    return outcome(done, "the small workflow")
+
+
+def reads_small_workflow(item) -> bool:
+    return "small_workflow" in getattr(item, "fixturenames", ())
+
+
+_background: list[threading.Thread] = []
+
+
+@pytest.fixture(scope="session", autouse=True)
+def small_workflow_started(request, tmp_path_factory):
+    """The small workflow's build started in a thread of this worker when a selected test
+    reads it (the other worker's thread, started too, finds it built or waits for it under the
+    lock and returns); `small_workflow` waits for it. Snakemake runs in the environment of
+    now, before any test (a test's monkeypatched variables do not reach it). A build running
+    when the run is interrupted is interrupted (Snakemake ends its jobs on SIGINT, the
+    Snakefile), else waited for (`pytest_sessionfinish`)."""
+    if any(reads_small_workflow(item) for item in request.session.items):
+        repo, environ = small_repo(tmp_path_factory), dict(os.environ)
+        thread = threading.Thread(target=once, daemon=True, name="the small workflow",
+                                  args=(tmp_path_factory, "small_workflow",
+                                        lambda: build_small_workflow(repo, environ)))  # fmt: skip
+        thread.start()
+        _background.append(thread)
+
+
 @pytest.fixture(scope="session")
 def small_workflow(tmp_path_factory) -> Path:
     """A scratch repository whose workflow (rule all), site and benchmark data were built on
     the small configuration, given as ``--configfile small.yaml`` (read it, do not change
     it)."""
-    from scratch import scratch_copy
-    from small_config import CONTACT_ANGLE_DEG, small_config
-
-    repo = shared_dir(tmp_path_factory) / "small_workflow" / "repo"
-
-    def build() -> str:
-        scratch_copy(repo.parent)
-        cfg = small_config()
-        cfg["experiment"]["contact_angle_deg"] = CONTACT_ANGLE_DEG
-        (repo / "small.yaml").write_text(yaml.safe_dump(cfg))
-        return outcome(snakemake(repo, *SMALL_TARGETS, "--configfile", "small.yaml"),
-                       "the small workflow")  # fmt: skip
-
-    status = once(tmp_path_factory, "small_workflow", build)
+    repo = small_repo(tmp_path_factory)
+    status = once(tmp_path_factory, "small_workflow", lambda: build_small_workflow(repo))
     if status != "ok":
         pytest.fail(status)
     return repo
@@ -185,6 +240,8 @@ def group(item) -> str:
     if item.get_closest_marker("products") is not None:
         return PRODUCTS_GROUP
     module = item.nodeid.split("::")[0]
+    if reads_small_workflow(item):
+        return SMALL_GROUP.format(module=module)
     return EQUATIONS_GROUP if module in EQUATION_MODULES else module
 
 
@@ -197,9 +254,10 @@ def pytest_collection_modifyitems(config, items):
     cache = getattr(config, "cache", None)  # None with -p no:cacheprovider
     durations = cache.get(DURATIONS, {}) if cache is not None else {}
     slow = Counter(groups[id(i)] for i in items if i.get_closest_marker("slow") is not None)
+    small = {groups[id(i)] for i in items if reads_small_workflow(i)}
     first = {g: i for i, g in enumerate(dict.fromkeys(groups.values()))}
-    rank = {g: (g != PRODUCTS_GROUP, g not in durations, -durations.get(g, slow[g]), first[g])
-            for g in first}  # fmt: skip
+    rank = {g: (g != PRODUCTS_GROUP, g in small, g not in durations,
+                -durations.get(g, slow[g]), first[g]) for g in first}  # fmt: skip
     items.sort(key=lambda item: rank[groups[id(item)]])
 
 
@@ -213,7 +271,12 @@ def pytest_runtest_logreport(report):
         _timed[group_name] += report.duration
 
 
-def pytest_sessionfinish(session):
+def pytest_sessionfinish(session, exitstatus):
+    if exitstatus == pytest.ExitCode.INTERRUPTED or session.shouldstop or session.shouldfail:
+        for proc in list(_running):
+            proc.send_signal(signal.SIGINT)
+    for thread in _background:
+        thread.join()
     cache = getattr(session.config, "cache", None)
     if _timed and cache is not None and not os.environ.get("PYTEST_XDIST_WORKER"):
         durations = cache.get(DURATIONS, {})
