@@ -632,3 +632,32 @@
     whole solve is small and was not seen in every run, the mixed solve was slower under
     load, and the figure products' band norms would move by a sizeable fraction of their
     tolerance, their references with them.
+
+- key: jacobian_entries
+  title: "Newton matrices assembled from the derivatives' own entries"
+  section: "2.3 and 3.3"
+  adopted: true
+  tried: >-
+    Every Jacobian block Σ_m diag(∂R/∂jet_m) D_m[nodes, :] (`model.core.operator`) made from
+    the entries of D_m at those nodes, cached per grid, derivative and node set. For
+    collocation, a derivative along one direction has a row's nodes of that grid line only:
+    its entries are added into the dense matrix alone and only the mixed derivative is added
+    whole, straight into the bordered Newton matrix (no stacking of blocks), with the
+    symmetry rows made once per grid. For the sparse matrices (finite differences, the
+    foundation's shell rows), one CSR matrix made at once from every derivative's entries,
+    instead of a diagonal product, a sum and a concatenation per jet.
+  measured:
+    - measure: the membrane's forensic study (collocation)
+      result: "62.1 s"
+      against: "77.1 s; the tables equal to the bit"
+      how: "benchmarks/job_commits.py forensics/membrane forensics/membrane_summary --baseline 528d63f, medians of 3 in turn, the foundation's below running beside it (benchmarks/results/jacobian_entries_membrane.csv)"
+      when: 2026-12-25
+    - measure: the foundation's forensic study (sparse shell rows)
+      result: "63.3 s"
+      against: "69.2 s; measures within 2.1e-11 relative, the multiplier violation within 6e-12 absolute (tolerance 1e-10)"
+      how: "benchmarks/job_commits.py forensics/foundation forensics/foundation_summary --baseline 528d63f, the same runs (benchmarks/results/jacobian_entries_foundation.csv)"
+      when: 2026-12-25
+  why: >-
+    The same matrices with far less Python and sparse-matrix overhead per Newton step: the
+    collocation answers do not change at all, and the sparse ones only in the order in which
+    the entries of one row are summed, far inside the regression tolerances.
