@@ -13,11 +13,11 @@
 
 Each is built by the first worker that asks for it, under a lock, and read by the others.
 The small workflow, the longest setup of the suite (every job of the workflow, on both
-cores), is started in the background as soon as a worker's first test sets up, when a
-selected test reads it (`small_workflow_started`): the workers run the tests that do not read
-it meanwhile and fill the core its jobs leave idle (its local job configurations at the
-start, the site build at the end run alone), instead of one worker building it and the other
-waiting for it from its first test that reads it.
+cores), is started in the background as soon as a worker's first test sets up (after the
+products' run), when a selected test reads it (`small_workflow_started`): the workers run
+the tests that do not read it meanwhile and fill the core its jobs leave idle (its local job
+configurations at the start, the site build at the end run alone), instead of one worker
+building it and the other waiting for it from its first test that reads it.
 
 The xdist groups (scripts/test runs ``pytest -n 2 --dist loadgroup``) are computed: a test
 runs in the group of its ``xdist_group`` mark, the tests reading ``product_table`` in one group
@@ -192,21 +192,32 @@ def reads_small_workflow(item) -> bool:
 
 
 _background: list[threading.Thread] = []
+_stop = threading.Event()  # set at the session's end: a build not started is not started
 
 
 @pytest.fixture(scope="session", autouse=True)
 def small_workflow_started(request, tmp_path_factory):
     """The small workflow's build started in a thread of this worker when a selected test
     reads it (the other worker's thread, started too, finds it built or waits for it under the
-    lock and returns); `small_workflow` waits for it. Snakemake runs in the environment of
+    lock and returns), once the products' Snakemake run is done when a selected test reads
+    them (on a fresh clone that run is the whole workflow, on both cores: the two would only
+    slow each other); `small_workflow` waits for it. Snakemake runs in the environment of
     now, before any test (a test's monkeypatched variables do not reach it). A build running
     when the run is interrupted is interrupted (Snakemake ends its jobs on SIGINT, the
     Snakefile), else waited for (`pytest_sessionfinish`)."""
     if any(reads_small_workflow(item) for item in request.session.items):
         repo, environ = small_repo(tmp_path_factory), dict(os.environ)
-        thread = threading.Thread(target=once, daemon=True, name="the small workflow",
-                                  args=(tmp_path_factory, "small_workflow",
-                                        lambda: build_small_workflow(repo, environ)))  # fmt: skip
+        products = shared_dir(tmp_path_factory) / "products.done"
+        waits = any("product_table" in getattr(i, "fixturenames", ())
+                    for i in request.session.items)  # fmt: skip
+
+        def start():
+            while waits and not products.exists():  # the products' run first, alone
+                if _stop.wait(1.0):
+                    return
+            once(tmp_path_factory, "small_workflow", lambda: build_small_workflow(repo, environ))
+
+        thread = threading.Thread(target=start, daemon=True, name="the small workflow")
         thread.start()
         _background.append(thread)
 
@@ -272,6 +283,7 @@ def pytest_runtest_logreport(report):
 
 
 def pytest_sessionfinish(session, exitstatus):
+    _stop.set()
     if exitstatus == pytest.ExitCode.INTERRUPTED or session.shouldstop or session.shouldfail:
         for proc in list(_running):
             proc.send_signal(signal.SIGINT)
