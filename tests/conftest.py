@@ -192,7 +192,7 @@ def reads_small_workflow(item) -> bool:
 
 
 _background: list[threading.Thread] = []
-_stop = threading.Event()  # set at the session's end: a build not started is not started
+_stop = threading.Event()  # set when the pytest run ends: a build not started is not started
 
 
 @pytest.fixture(scope="session", autouse=True)
