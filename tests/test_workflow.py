@@ -120,9 +120,16 @@ def test_sigint_to_snakemake_alone_ends_its_jobs(tmp_path):
                             cwd=repo, env=env, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)  # fmt: skip
 
+    def command(p):
+        """A child's command line; a child that ended meanwhile (or is a zombie) has none."""
+        try:
+            return " ".join(p.cmdline())
+        except psutil.NoSuchProcess:
+            return ""
+
     def job():
         return [p for p in psutil.Process(proc.pid).children(recursive=True)
-                if "foundation_grid_study.py" in " ".join(p.cmdline())]  # fmt: skip
+                if "foundation_grid_study.py" in command(p)]  # fmt: skip
 
     deadline = time.time() + 120
     while not job():
