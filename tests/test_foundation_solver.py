@@ -265,15 +265,26 @@ THETA_GRIDS = {
 
 @pytest.fixture(scope="module", params=sorted(THETA_GRIDS))
 def theta_system(request):
-    """A θ-grid, its foundation (graded in r) and the LU of the 3-D matrix on it."""
+    """A θ-grid, its foundation (graded in r), the 3-D matrix on it and its sparse direct
+    solve. The LU takes the unknowns r-layer by r-layer, in that order (a band two layers
+    wide): 2.6-3.3x faster than SuperLU's COLAMD ordering of the same matrix, with less fill
+    (measured on both θ-grids)."""
     scene = Scene(**PAPER)
     theta = THETA_GRIDS[request.param]()
     shape = (9, theta.size, 20)
     A = theta_matrix(ModeSolver(scene, shape, stretch=(1.0, 16.0)), theta).tocsc()
-    return scene, theta, shape, A, spla.splu(A)
+    layers = np.moveaxis(np.arange(A.shape[0]).reshape(3, *shape), 3, 0).ravel()
+    lu = spla.splu(A[layers][:, layers].tocsc(), permc_spec="NATURAL")
+
+    def solve(F):
+        U = np.empty_like(F)
+        U[layers] = lu.solve(F[layers])
+        return U
+
+    return scene, theta, shape, A, solve
 
 
-@pytest.mark.slow  # the monolithic 3-D factorisation of the fixture: 8-18 s per θ-grid
+@pytest.mark.slow  # the monolithic 3-D factorisation of the fixture: 4-9 s per θ-grid
 @pytest.mark.parametrize("symmetric", [True, False])
 def test_synthesised_modes_solve_the_3d_system(theta_system, symmetric):
     """On either θ-grid (`model.core.theta_grid`): the mode responses, synthesised with the
@@ -283,7 +294,7 @@ def test_synthesised_modes_solve_the_3d_system(theta_system, symmetric):
     relative on the clustered grid, the direct solve's own residual twice the modes'), for
     loads on r = a at two θ-nodes; on the clustered grid the r-truncation of the high modes
     happens."""
-    scene, theta, shape, A, lu = theta_system
+    scene, theta, shape, A, direct_solve = theta_system
     ms = ModeSolver(scene, shape, stretch=(1.0, 16.0))
     rhs, rows = contact_loads(ms, scene, symmetric, theta, (1.0, 16.0))
     modes = theta.modes()
@@ -306,7 +317,7 @@ def test_synthesised_modes_solve_the_3d_system(theta_system, symmetric):
         backward = np.abs(A @ U_all - F).max() / (spla.norm(A, np.inf) * np.abs(U_all).max())
         assert backward < 1e-15, f"backward error {backward:.3g}"
         U = np.einsum("jm,m,mrs->jrs", Vw, modes.V_inv[:, q], U_modes).real
-        ref = lu.solve(F).reshape(3, n_x, n_theta, n_r, -1)
+        ref = direct_solve(F).reshape(3, n_x, n_theta, n_r, -1)
         ref = np.moveaxis(ref[c, i, :, k], 1, 0)  # (θ, row, load)
         rel = np.abs(U - ref).max() / np.abs(ref).max()
         assert rel < 1e-9, f"synthesised responses and the 3-D solve differ by {rel:.3g}"
