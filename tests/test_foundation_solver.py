@@ -32,7 +32,7 @@ from model.foundation.mode_responses import TruncatedModeSolver
 from model.foundation.modes import ModeSolver
 from model.foundation.products import base_scene
 from model.foundation.reduction import load_sources
-from model.foundation.reference import theta_matrix, untruncated_mode_solve
+from model.foundation.reference import layered_lu, theta_matrix, untruncated_mode_solve
 from model.foundation.scene import Scene
 
 with open("config/config.yaml") as _f:  # the paper's Section 3.3 scene
@@ -266,22 +266,12 @@ THETA_GRIDS = {
 @pytest.fixture(scope="module", params=sorted(THETA_GRIDS))
 def theta_system(request):
     """A θ-grid, its foundation (graded in r), the 3-D matrix on it and its sparse direct
-    solve. The LU takes the unknowns r-layer by r-layer, in that order (a band two layers
-    wide): 2.6-3.3x faster than SuperLU's COLAMD ordering of the same matrix, with less fill
-    (measured on both θ-grids)."""
+    solve (`layered_lu`)."""
     scene = Scene(**PAPER)
     theta = THETA_GRIDS[request.param]()
     shape = (9, theta.size, 20)
     A = theta_matrix(ModeSolver(scene, shape, stretch=(1.0, 16.0)), theta).tocsc()
-    layers = np.moveaxis(np.arange(A.shape[0]).reshape(3, *shape), 3, 0).ravel()
-    lu = spla.splu(A[layers][:, layers].tocsc(), permc_spec="NATURAL")
-
-    def solve(F):
-        U = np.empty_like(F)
-        U[layers] = lu.solve(F[layers])
-        return U
-
-    return scene, theta, shape, A, solve
+    return scene, theta, shape, A, layered_lu(A, shape)
 
 
 @pytest.mark.slow  # the monolithic 3-D factorisation of the fixture: 4-9 s per θ-grid
