@@ -36,7 +36,10 @@ def end_jobs_on_interrupt(signum, frame):
     leave its running jobs to finish: end them, then interrupt as usual (Snakemake removes
     their incomplete outputs)."""
     for child in psutil.Process().children(recursive=True):
-        child.terminate()
+        try:
+            child.terminate()
+        except psutil.NoSuchProcess:  # it ended since it was listed
+            pass
     raise KeyboardInterrupt
 
 
