@@ -77,8 +77,11 @@ values:
 # their round-off is 2e-8 ... 1.3e-7 of the edge loads on the figure grid (it was ~1e-11 on
 # the uniform grid of spacing 3e-3); hence atol 1e-6, still far below what an unconverged
 # Newton would leave (it raises anyway). multiplier_violation is a fraction of max|λ| read at
-# the nodes where λ ≈ 0, so its round-off is absolute: 1.4e-12 between the references and the
-# default-threads run (1.7e-9 relative of 8.7e-4); hence atol 1e-10. Counts and the limiting
+# the nodes where λ ≈ 0, from the same shell rows, so its round-off is absolute and amplified
+# as theirs is: 1.4e-12 between the references and the default-threads run, 1.05e-10 between
+# the references and a fresh install of the same version ranges on a machine of the same kind
+# (3.7e-7 of 2.8e-4; every other measure within 2e-10 relative, the limiting maps equal);
+# hence atol 1e-9. Counts and the limiting
 # fraction are exact unless a node sits within 1e-10 max|u| of the friction limit.
 # force_imbalance (1e-3 ... 2.4e-3) is a difference of resultants of order |edges|, so its
 # round-off is absolute, ~1e-12 of |edges|; hence atol 1e-9. The band norms of the shear and
@@ -99,7 +102,7 @@ figure8:
     shear_l2_band: {rtol: 1.0e-8, atol: 0.0}
     normal_l2_band: {rtol: 1.0e-8, atol: 0.0}
     residual: {rtol: 0.0, atol: 1.0e-6}
-    multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
+    multiplier_violation: {rtol: 0.0, atol: 1.0e-9}
     force_imbalance: {rtol: 0.0, atol: 1.0e-9}
 figure9:
   default: {rtol: 1.0e-9, atol: 0.0}
@@ -107,7 +110,7 @@ figure9:
     shear_l2_band: {rtol: 1.0e-8, atol: 0.0}
     normal_l2_band: {rtol: 1.0e-8, atol: 0.0}
     residual: {rtol: 0.0, atol: 1.0e-6}
-    multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
+    multiplier_violation: {rtol: 0.0, atol: 1.0e-9}
     force_imbalance: {rtol: 0.0, atol: 1.0e-9}
 figure10:
   default: {rtol: 1.0e-9, atol: 0.0}
@@ -116,7 +119,7 @@ figure10:
     shear_l2_band: {rtol: 1.0e-8, atol: 0.0}
     normal_l2_band: {rtol: 1.0e-8, atol: 0.0}
     residual: {rtol: 0.0, atol: 1.0e-6}
-    multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
+    multiplier_violation: {rtol: 0.0, atol: 1.0e-9}
     force_imbalance: {rtol: 0.0, atol: 1.0e-9}
 # The forensic study (results/forensics/). Membrane: the same Newton-converged nu_F as the
 # figures (collocation, |d nu_F| < 1e-11, continuation in c in a fixed order whatever the
@@ -135,7 +138,7 @@ forensics/membrane:
     observed_order: {rtol: 0.0, atol: 1.0e-4}
 forensics/membrane_summary:
   default: {rtol: 0.0, atol: 1.0e-9}
-# Foundation: the figures' solves (rtol 1e-9, multiplier_violation atol 1e-10, see figure8).
+# Foundation: the figures' solves (rtol 1e-9, multiplier_violation atol 1e-9, see figure8).
 # max_difference_from_omega is |value/omega - 1|: round-off (2e-16) where the reading equals
 # the omega sums, hence atol 1e-12 beside rtol 1e-9; change likewise. Where it is a small
 # difference of two sums (~6e-3) its round-off is absolute: with r graded 131072 : 1 the
@@ -155,14 +158,14 @@ forensics/foundation:
   default: {rtol: 1.0e-9, atol: 0.0}
   columns:
     value: {rtol: 1.0e-8, atol: 0.0}
-    multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
+    multiplier_violation: {rtol: 0.0, atol: 1.0e-9}
 forensics/foundation_summary:
   default: {rtol: 1.0e-9, atol: 1.0e-12}
   columns:
     value_thick: {rtol: 1.0e-8, atol: 0.0}
     value_thin: {rtol: 1.0e-8, atol: 0.0}
     change: {rtol: 0.0, atol: 1.0e-8}
-    max_multiplier_violation: {rtol: 0.0, atol: 1.0e-10}
+    max_multiplier_violation: {rtol: 0.0, atol: 1.0e-9}
     max_difference_from_omega: {rtol: 1.0e-9, atol: 1.0e-8}
 # The stress tables (model/core/stress.py): value columns are text, a number or `none`; a
 # number in a text column compares with the column's tolerance, `none` only with `none`.
