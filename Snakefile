@@ -17,14 +17,14 @@ import shlex
 import signal
 
 from snakemake.exceptions import WorkflowError
-from snakemake.utils import validate
 
 from model.core.config import workflow_config
 from model.core.errors import ParameterError
 
 # The configuration is read as `python -m model run --config FILE` reads it
 # (model.core.config.workflow_config): the one --configfile, else config/config.yaml, whole and
-# alone (never merged into the other), --config KEY=VALUE entries set on top.
+# alone (never merged into the other), --config KEY=VALUE entries set on top, and checked
+# against config/schema.yaml (model.core.config.validate).
 try:
     read_config = workflow_config(workflow.config_settings.configfiles,
                                   workflow.config_settings.config, "config/config.yaml")
@@ -32,7 +32,6 @@ except ParameterError as err:  # Snakemake's one-line error, without the traceba
     raise WorkflowError(str(err)) from None
 config.clear()
 config.update(read_config)
-validate(config, "config/schema.yaml")
 
 
 report: "rules/report/workflow.rst"

@@ -6,7 +6,7 @@
 
 import re
 
-from model.membrane.chart import arc_name, chart_config, chunk_count
+from model.membrane.job_layout import arc_name, chart_config, chunk_count
 
 CHART_ARCS = {arc_name(a): a for a in config["chart"]["arcs_deg"]}  # file name -> degrees
 CHART_CHUNKS = chunk_count(config)  # per arc

@@ -5,9 +5,10 @@
 # Figure rules list the generated modules they import as inputs; nothing is added to
 # PAPER_OUTPUTS here.
 
-from derivations.generate import TARGETS as CODEGEN_TARGETS
-
-GENERATED_MODULES = [f"model/generated/{name}.py" for name in sorted(CODEGEN_TARGETS)]
+# The targets are the committed modules' names, read without importing SymPy at every parse
+# (tests/test_codegen.py holds them equal to derivations.generate.TARGETS).
+CODEGEN_TARGETS = sorted(p.stem for p in Path(workflow.basedir, "model/generated").glob("*.py")
+                         if p.stem != "__init__")  # fmt: skip
 
 
 rule codegen:

@@ -1,9 +1,9 @@
 # Section 2.3: the membrane on a rigid surface of revolution, Figures 4-7, the quoted values
 # and the sensitivity study: one data job per product, and the same for each variant of
-# membrane.variants (the numerics overrides merged by model.membrane.products.variant_config)
+# membrane.variants (the numerics overrides merged by model.membrane.job_layout.variant_config)
 # into results/variants/<v>/; the figures drawn in one job, the variants' in another.
 
-from model.membrane.products import variant_config as membrane_variant_config
+from model.membrane.job_layout import variant_config as membrane_variant_config
 
 MEMBRANE_PRODUCTS = ["figure4", "figure5", "figure6", "figure7", "values", "sensitivity"]
 MEMBRANE_FIGURES = ["figure4", "figure5", "figure6", "figure7", "sensitivity"]

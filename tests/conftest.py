@@ -120,7 +120,7 @@ def workflow_files(name: str) -> list[str]:
     chart's nodes, one table per arc (results/chart/arc<deg>.csv, in ``chart.arcs_deg``'s
     order, rules/chart.smk)."""
     if name == "chart/nodes":
-        from model.membrane.chart import arc_name
+        from model.membrane.job_layout import arc_name
 
         return [f"results/chart/arc{arc_name(a)}.csv" for a in load_config()["chart"]["arcs_deg"]]
     return [f"results/{name}.csv"]

@@ -18,7 +18,7 @@ from small_config import small_config
 from model.__main__ import main
 from model.core.errors import InadmissibleScene, ParameterError
 from model.core.products import compute
-from model.membrane import chart
+from model.membrane import chart, job_layout
 from model.membrane.belt import belt_nu_F
 from model.membrane.grid_sequence import nu_F_estimate
 
@@ -109,11 +109,11 @@ def test_c0_rows_are_the_belt_equation(cfg, nodes):
 
 
 def test_chunks_cover_each_node_exactly_once(cfg):
-    count = chart.chunk_count(cfg)
+    count = job_layout.chunk_count(cfg)
     k = cfg["chart"]["coarse"]["chunk_size"]
-    assert count == 3 and len(chart.nodes(cfg)) == 12
+    assert count == 3 and len(job_layout.nodes(cfg)) == 12
     covered = [i for n in range(count)
-               for i in range(n * k, min((n + 1) * k, len(chart.nodes(cfg))))]  # fmt: skip
+               for i in range(n * k, min((n + 1) * k, len(job_layout.nodes(cfg))))]  # fmt: skip
     assert sorted(covered) == list(range(12))
     chunks = [chart.chunk(cfg, ARC, n) for n in range(count)]
     assert sorted(pd.concat(chunks)["node"]) == list(range(12))
@@ -130,7 +130,7 @@ def test_merged_chunks_equal_the_chart_in_one_piece(cfg, tmp_path):
     config = tmp_path / "cfg.json"
     config.write_text(json.dumps(cfg))
     paths = []
-    for n in range(chart.chunk_count(cfg)):
+    for n in range(job_layout.chunk_count(cfg)):
         paths.append(str(tmp_path / f"arc90_{n}.csv"))
         assert main(["chart-chunk", "90", str(n), "--config", str(config), "--out", paths[-1]]) == 0
     merged = tmp_path / "arc90.csv"
@@ -175,7 +175,7 @@ def test_figure_is_the_same_bytes_on_every_run_with_a_panel_per_arc_and_c(tmp_pa
     reference = chart.read(REFERENCE / "nodes.csv")
     paths = []
     for arc, part in reference.groupby("arc_deg", sort=False):
-        paths.append(str(tmp_path / f"arc{chart.arc_name(arc)}.csv"))
+        paths.append(str(tmp_path / f"arc{job_layout.arc_name(arc)}.csv"))
         part.to_csv(paths[-1], index=False)
     error = str(REFERENCE / "interpolation_error.csv")
     for out in ("a", "b"):
@@ -202,7 +202,7 @@ def test_infer_reads_the_chart_within_its_stated_error(cfg, nodes, stated, tmp_p
     from model.experiment.inference import infer
     from model.experiment.rig import G_N, Measurement, gram_force
 
-    nodes.to_csv(tmp_path / f"arc{chart.arc_name(ARC)}.csv", index=False)
+    nodes.to_csv(tmp_path / f"arc{job_layout.arc_name(ARC)}.csv", index=False)
     pd.DataFrame([{**stated.to_dict(), "arc_deg": ARC}]).to_csv(
         tmp_path / "interpolation_error.csv", index=False)
     t0, r0 = gram_force(10.0), 0.05

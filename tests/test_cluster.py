@@ -13,7 +13,7 @@ import yaml
 from scratch import ROOT, scratch_copy, snakemake
 from small_config import small_config
 
-from model.membrane.chart import chunk_count
+from model.membrane.job_layout import chunk_count
 
 OUTPUTS = ("results/chart/arc90.csv", "results/chart/interpolation_error.csv")
 KILLED = "results/chart/chunks/arc90_1.csv"

@@ -122,6 +122,16 @@ def test_generated_files_byte_identical():
     assert not stale, f"stale generated modules {stale}: run python -m derivations.generate"
 
 
+def test_committed_modules_are_the_targets():
+    """The workflow takes its code-generation targets from the committed modules'
+    names (rules/codegen.smk): they must be exactly derivations.generate.TARGETS."""
+    committed = {p.stem for p in generate.OUT_DIR.glob("*.py")} - {"__init__"}
+    assert committed == set(generate.TARGETS), (
+        f"without a target: {sorted(committed - set(generate.TARGETS))}; without a module: "
+        f"{sorted(set(generate.TARGETS) - committed)} (run python -m derivations.generate)"
+    )
+
+
 def test_check_cli_names_stale_files(tmp_path, monkeypatch, capsys):
     name = "verify_laplace_sphere"
     monkeypatch.setattr(generate, "OUT_DIR", tmp_path)

@@ -14,7 +14,7 @@ from model.core.products import compute
 from model.membrane.belt import belt_nu_F
 from model.membrane.estimates import in_asymptotic_range, richardson
 from model.membrane.grid_sequence import Plan, nu_F_estimate, nu_F_on_grids, plan_from
-from model.membrane.products import variant_config
+from model.membrane.job_layout import variant_config
 from model.membrane.scene import Numerics, Scene
 
 warnings.filterwarnings("ignore", category=RuntimeWarning)

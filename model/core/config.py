@@ -56,8 +56,8 @@ def data_file(path: str | Path) -> Path:
 
 @cache
 def _validator() -> jsonschema.protocols.Validator:
-    with open(shipped(SCHEMA)) as f:
-        schema = yaml.safe_load(f)
+    with open(shipped(SCHEMA)) as f:  # the project's own file: libyaml's loader where built
+        schema = yaml.load(f, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     cls = jsonschema.validators.validator_for(schema)
     cls.check_schema(schema)
     return cls(schema)

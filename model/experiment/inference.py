@@ -97,7 +97,8 @@ def chart_values(m: Measurement, material: dict, chart_dir: Path) -> tuple[np.nd
     the belt equation's change of ν_F between the chart's inertia ϱV²/τ_0 (``material``'s V
     and g) and the measurement's β Fr² (the chart is built at one speed). The chart holds one
     width l and one E, ν: ParameterError unless l = w/r_0 is ``material``'s l."""
-    from model.membrane.chart import Chart, arc_name, interpolate, mu_capstan, read, read_errors
+    from model.membrane.chart import Chart, interpolate, mu_capstan, read, read_errors
+    from model.membrane.job_layout import arc_name
 
     arc_deg = math.degrees(m.arc)
     path = chart_dir / f"arc{arc_name(arc_deg)}.csv"

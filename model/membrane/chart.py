@@ -37,6 +37,7 @@ from model.core.results import read_results_table
 from model.core.stress import NONE, attempt, message, number
 from model.membrane.belt import capstan_nu_F
 from model.membrane.grid_sequence import Plan, grid_text, nu_F_estimate, plan_from
+from model.membrane.job_layout import chunk_count, level, nodes
 from model.membrane.scene import Scene
 from model.membrane.stress import with_numerics
 
@@ -48,29 +49,6 @@ COLUMNS = ("node", "arc_deg", *AXES, "mu_capstan", "status", "method", *VALUE_CO
 ERROR_COLUMNS = ("arc_deg", "holdouts", "compared", "max_abs_error", "median_abs_error",
                  "max_relative_error", "median_relative_error", "max_abs_error_nu_F",
                  "max_solve_error_nu_F", "safety_factor", "stated_error_nu_F")  # fmt: skip
-
-
-def arc_name(arc_deg: float) -> str:
-    """The arc as it appears in file names (results/chart/arc<name>.csv): 90, 63.5."""
-    return f"{float(arc_deg):g}"
-
-
-def level(cfg: dict) -> dict:
-    """The axes, chunk size and holdouts of ``chart.level``."""
-    chart = cfg["chart"]
-    if chart["level"] not in chart:
-        raise ParameterError(f"chart lacks {chart['level']!r} (named by chart.level)")
-    return chart[chart["level"]]
-
-
-def chart_config(cfg: dict, arcs_deg: list[float]) -> dict:
-    """The configuration of a chart job: ``chart`` cut to the arcs ``arcs_deg`` and the chosen
-    level (so that adding an arc or editing the other level reruns none of the other jobs)."""
-    chart = cfg["chart"]
-    return {**cfg, "chart": {"arcs_deg": [float(a) for a in arcs_deg], "level": chart["level"],
-                             "safety_factor": chart["safety_factor"],
-                             "numerics": chart["numerics"],
-                             chart["level"]: level(cfg)}}  # fmt: skip
 
 
 def chart_scene(R: float, beta: float, c: float, arc: float, cfg: dict) -> Scene:
@@ -88,17 +66,6 @@ def chart_scene(R: float, beta: float, c: float, arc: float, cfg: dict) -> Scene
 def chart_plan(cfg: dict) -> Plan:
     """The numerics of the chart's solves: ``membrane.numerics`` with ``chart.numerics``."""
     return plan_from(with_numerics(cfg, cfg["chart"]["numerics"]))
-
-
-def nodes(cfg: dict) -> list[tuple[float, float, float]]:
-    """The chart's (R, β, c) nodes, in the order of the table: c, then β, then R."""
-    lv = level(cfg)
-    return [(r, b, c) for c in lv["c"] for b in lv["beta"] for r in lv["ratio"]]
-
-
-def chunk_count(cfg: dict) -> int:
-    """The number of chunks of ``chunk_size`` nodes an arc's chart is cut into."""
-    return -(-len(nodes(cfg)) // level(cfg)["chunk_size"])
 
 
 def _arc_deg(cfg: dict, arc_deg: float) -> float:

@@ -21,7 +21,6 @@ from functools import lru_cache
 
 import pandas as pd
 
-from model.core.errors import ParameterError
 from model.core.progress import Progress
 from model.membrane.belt import XTOL, capstan_nu_F
 from model.membrane.grid_sequence import (
@@ -35,6 +34,7 @@ from model.membrane.grid_sequence import (
     plan_from,
     scene_from,
 )
+from model.membrane.job_layout import variant_config
 
 log = logging.getLogger(__name__)
 
@@ -131,16 +131,6 @@ def sensitivity(cfg: dict) -> pd.DataFrame:
     s = cfg["membrane"]["sensitivity"]
     rows = [({"parameter": k, "value": float(v)}, {k: v}) for k in ("nu", "E", "V") for v in s[k]]
     return _scan(cfg, rows, "sensitivity")
-
-
-def variant_config(cfg: dict, variant: str) -> dict:
-    """The configuration with ``membrane.variants[variant]`` merged into the numerics (the
-    workflow's results/variants/<variant>/ products use exactly this)."""
-    m = cfg["membrane"]
-    if variant not in m.get("variants", {}):
-        raise ParameterError(f"membrane.variants has no {variant!r}: {sorted(m['variants'])}")
-    numerics = {**m["numerics"], **m["variants"][variant]}
-    return {**cfg, "membrane": {**m, "numerics": numerics}}
 
 
 def values(cfg: dict) -> pd.DataFrame:
