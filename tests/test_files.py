@@ -197,8 +197,14 @@ def test_temporary_files_are_removed_when_the_process_is_ended(signum, tmp_path)
             time.sleep(30)
         write_all([({str(tmp_path / 'a.csv')!r}, slow)])
     """)
+    # A shell without job control starts a background command with SIGINT ignored, which
+    # Python then keeps: the writer starts with the default disposition, as in a terminal.
+    def default_sigint():
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
+
     proc = subprocess.Popen([sys.executable, "-c", script], cwd=ROOT, stdout=subprocess.PIPE,
-                            stderr=subprocess.DEVNULL, text=True)  # fmt: skip
+                            stderr=subprocess.DEVNULL, text=True,
+                            preexec_fn=default_sigint)  # fmt: skip
     try:
         assert proc.stdout.readline().strip() == "writing"
         proc.send_signal(signum)
