@@ -121,21 +121,31 @@ def mirrored(i, c, n: int, half: bool) -> tuple[np.ndarray, np.ndarray]:
 def synthesise(grid: ContactGrid, R: Responses, used: tuple) -> np.ndarray:
     """Z[u, (σ, q)] = Σ_m w_m Re(V[j_u, m] V⁻¹[m, q] R_m[ρ_u, σ]) (module docstring) at the
     local unknowns ``used`` = (component, x-node of ω̄, θ-node of ω̄, r-layer) arrays, for the
-    loads σ at every θ-node q of ω̄. The product is formed as Yᵀ[(ρ, σ), (j, q)], so that each
-    row of Z gathers runs of q contiguous in memory, written once into Z."""
+    loads σ at every θ-node q of ω̄. The product is formed one θ-node j at a time, as
+    Y_j[(ρ, σ), q] in one reused buffer: its row block ρ is the row (σ, q) of Z at every
+    unknown (ρ, j), copied whole (no temporary of all of Y, no strided gather)."""
     modes = grid.theta.modes()
     jt, nto = grid.jt, grid.jt.size
     n_m, shape_rs = R.contact.shape[0], R.contact.shape[1:]  # (3, x-nodes, layers, sources)
     W = (modes.V[jt] * modes.weights)[:, None, :] * modes.V_inv[:, jt].T[None, :, :]
     W = W.reshape(nto * nto, n_m)  # (j, q) × m
     C = R.contact.reshape(n_m, -1)
-    Yt = np.vstack([C.real, C.imag]).T @ np.hstack([W.real, -W.imag]).T  # (ρ, σ) × (j, q)
-    Yt = Yt.reshape(*shape_rs, nto, nto)  # (c, i, k, σ, j, q)
+    A = np.vstack([C.real, C.imag]).T  # (ρ, σ) × (Re m, Im m)
+    B = np.hstack([W.real, -W.imag]).T  # (Re m, Im m) × (j, q)
     c_l, i_l, j_l, k_l = used
     i_l, sign = mirrored(i_l, c_l, grid.ix.size, R.half)
-    Z = Yt[c_l, i_l, k_l, :, j_l, :].reshape(c_l.size, shape_rs[-1] * nto)
-    if R.half:
-        Z *= sign[:, None]
+    rho = np.ravel_multi_index((c_l, i_l, k_l), shape_rs[:3])
+    Z = np.empty((c_l.size, shape_rs[-1] * nto))
+    Y_j = np.empty((A.shape[0], nto))
+    rows_by_j = np.argsort(j_l, kind="stable")
+    bounds = np.searchsorted(j_l[rows_by_j], np.arange(nto + 1))
+    for j in range(nto):
+        rows = rows_by_j[bounds[j] : bounds[j + 1]]
+        if rows.size:
+            np.matmul(A, B[:, j * nto : (j + 1) * nto], out=Y_j)
+            Z[rows] = Y_j.reshape(-1, Z.shape[1])[rho[rows]]
+    if R.half:  # u¹ of the mirror nodes: sign −1
+        Z[np.flatnonzero(sign < 0)] *= -1.0
     return Z
 
 
