@@ -24,12 +24,13 @@ import tempfile
 import threading
 from collections.abc import Callable, Iterable
 from pathlib import Path
-
-import numpy as np
-import pandas as pd
+from typing import TYPE_CHECKING
 
 from model.core.errors import ParameterError
 from model.core.inputs import first_non_finite, named
+
+if TYPE_CHECKING:  # numpy and pandas imported where a table or arrays are written: the
+    import pandas as pd  # job-configuration writer (rules/scripts/write_params.py) writes text
 
 TEMP_SUFFIX = ".tmp"
 NAME_KEPT = 40  # characters of the target's name kept in its temporary file's name
@@ -295,7 +296,8 @@ def write_json(table: pd.DataFrame, path: str | Path) -> None:
         raise ParameterError(f"{path}: first column {key!r} is not unique; nothing written")
     missing = table.isna().to_numpy()
     if missing.any():
-        row, col = np.argwhere(missing)[0]
+        rows, cols = missing.nonzero()  # row-major: the first missing value
+        row, col = rows[0], cols[0]
         raise ParameterError(f"{path}: row {row + 1}, column {table.columns[col]!r} is missing "
                              "or not a number; nothing written")  # fmt: skip
     records = json.loads(table.set_index(key).to_json(orient="index", double_precision=15))
@@ -318,6 +320,8 @@ def save_figures(fig, paths: Iterable[str | Path], **options) -> None:
 
 def write_npz(path: str | Path, **arrays) -> None:
     """``arrays`` to ``path`` atomically as a compressed .npz."""
+
+    import numpy as np
 
     def write(tmp: str):
         with open(tmp, "wb") as f:  # a file object: numpy would add .npz to a name

@@ -13,10 +13,12 @@ import math
 import os
 import stat
 from pathlib import Path
-
-import pandas as pd
+from typing import TYPE_CHECKING
 
 from model.core.errors import ParameterError
+
+if TYPE_CHECKING:  # pandas imported where a table is read: the job-configuration writer
+    import pandas as pd  # (rules/scripts/write_params.py) reads no table
 
 MAX_INPUT_BYTES = 1 << 28  # 256 MiB: every table and configuration read is far smaller
 
@@ -35,11 +37,14 @@ def read_input(path: str | Path) -> bytes:
     return data
 
 
-def read_table(path: str | Path, flag: str, reader=pd.read_csv, columns=()) -> pd.DataFrame:
-    """The CSV at ``path`` read by ``reader``; ParameterError naming ``flag`` if it is missing,
-    unreadable, not a table, without rows, or without one of ``columns``."""
+def read_table(path: str | Path, flag: str, reader=None, columns=()) -> pd.DataFrame:
+    """The CSV at ``path`` read by ``reader`` (default `pandas.read_csv`); ParameterError naming
+    ``flag`` if it is missing, unreadable, not a table, without rows, or without one of
+    ``columns``."""
+    import pandas as pd
+
     try:
-        table = reader(path)
+        table = (reader or pd.read_csv)(path)
     except FileNotFoundError:
         raise ParameterError(f"{flag} = {str(path)!r}: no such file") from None
     except (OSError, UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as err:
