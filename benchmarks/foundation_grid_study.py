@@ -7,14 +7,15 @@ error against it (NaN where the three grids do not converge monotonically), and 
 solve, on the ``machine`` with the ``blas_kernel`` of every row.
 
     python benchmarks/foundation_grid_study.py [--config config/config.yaml]
-        [--grids 10x60,10x120,...] [--figure figure9] --out results/foundation_grid_study.csv
+        [--grids 10x60,10x120,...] [--figures figure8,figure9] --out STUDY.csv
     python benchmarks/foundation_grid_study.py --merge PART.csv... --out STUDY.csv
 
 ``--grids`` replaces every figure's ``foundation.grid_study`` by one sequence "custom"
-(n_x_contact x n_theta_contact, comma-separated; its order is taken in h_θ). ``--figure``
-studies that figure alone: every column is computed per figure and sequence, so the figures'
-tables, made side by side (the workflow's jobs), joined by ``--merge`` in the order given are
-the whole study's table.
+(n_x_contact x n_theta_contact, comma-separated; its order is taken in h_θ). ``--figures``
+studies those figures alone, in one process (comma-separated; the workflow's jobs,
+`model.foundation.job_layout.grid_study_jobs`): every column is computed per figure and
+sequence, so the tables of jobs made side by side, joined by ``--merge`` in the order given,
+are the whole study's table.
 """
 
 import logging
@@ -66,15 +67,15 @@ def main(argv=None) -> int:
     parser = Parser(description=__doc__)
     parser.add_argument("--config", default="config/config.yaml", help="YAML or JSON")
     parser.add_argument("--grids", help="grids replacing foundation.grid_study: 10x30,20x60,...")
-    parser.add_argument("--figure", help="the study of this figure alone (figure8, ...)")
+    parser.add_argument("--figures", help="the study of these figures alone: figure8,figure9")
     parser.add_argument("--merge", nargs="+", metavar="PART.csv",
-                        help="join the tables of --figure runs (no solve)")
+                        help="join the tables of --figures runs (no solve)")
     parser.add_argument("--out", required=True)
     args = parser.parse_args(argv)
     arguments.out(parser, args.out)
     if args.merge:
-        if args.figure or args.grids:
-            parser.error("--merge: joins finished tables, without --figure or --grids")
+        if args.figures or args.grids:
+            parser.error("--merge: joins finished tables, without --figures or --grids")
         return parser.checked(merge, args.merge, args.out)
     logging.basicConfig(level=logging.INFO, stream=sys.stderr,
                         format="%(asctime)s %(name)s: %(message)s", datefmt="%H:%M:%S")
@@ -94,12 +95,14 @@ def study(args) -> int:
                                  "comma-separated, e.g. 10x60,20x60") from None  # fmt: skip
         custom = {figure: {"custom": grids} for figure in cfg["foundation"]["grid_study"]}
         cfg = {**cfg, "foundation": {**cfg["foundation"], "grid_study": custom}}
-    if args.figure is not None:
+    if args.figures is not None:
         studied = cfg["foundation"]["grid_study"]
-        if args.figure not in studied:
-            raise ParameterError(f"--figure {args.figure!r}: foundation.grid_study has "
+        names = args.figures.split(",")
+        unknown = [f for f in names if f not in studied]
+        if unknown:
+            raise ParameterError(f"--figures {args.figures!r}: foundation.grid_study has "
                                  f"{', '.join(studied)}")  # fmt: skip
-        only = {args.figure: studied[args.figure]}
+        only = {f: studied[f] for f in studied if f in names}
         cfg = {**cfg, "foundation": {**cfg["foundation"], "grid_study": only}}
     start = time.perf_counter()
     table = grid_study(cfg)

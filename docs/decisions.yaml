@@ -661,3 +661,73 @@
     The same matrices with far less Python and sparse-matrix overhead per Newton step: the
     collocation answers do not change at all, and the sparse ones only in the order in which
     the entries of one row are summed, far inside the regression tolerances.
+
+- key: synthesis_by_theta_node
+  title: "Z synthesised one θ-node at a time"
+  section: "3.3"
+  adopted: true
+  tried: >-
+    `model.foundation.responses.synthesise` formed the product of the mode responses and the
+    θ-modes as one array Yᵀ[(ρ, σ), (j, q)] (303 MB on the grid study's finest x-grid) and
+    gathered Z's rows from it in runs of one θ-node's q. Instead: one product per θ-node j
+    into a buffer reused for every j, whose row blocks are Z's rows at (ρ, j), copied whole.
+  measured:
+    - measure: one synthesis on the grid study's finest x-grid (n_x = 65)
+      result: "0.48 s"
+      against: "0.98 s; Z equal to the bit"
+      how: "both functions called in turn in one process on the same responses, medians of 5"
+      when: 2026-12-25
+    - measure: one synthesis on the figure grid
+      result: "0.094 s"
+      against: "0.096 s"
+      how: the same runs
+      when: 2026-12-25
+    - measure: the Figures 9-10 data job
+      result: "23.5 s"
+      against: "23.9 s; the tables equal to the bit"
+      how: "benchmarks/job_commits.py figure9 figure10 --baseline 05b5893 --commit 1dfd18c, medians of 3 in turn (benchmarks/results/synthesis_figure9_figure10.csv)"
+      when: 2026-12-25
+  why: >-
+    The same Z without the temporary of all of Y: half the time on the finest grids and a
+    third less memory at the synthesis; on the figure grid the product dominates and nothing
+    changes.
+
+- key: light_config_writer
+  title: "The job-configuration writer imports neither pandas nor numpy"
+  section: workflow
+  adopted: true
+  tried: >-
+    `model.core.files` and `model.core.inputs` import pandas and numpy where a table or
+    arrays are read or written, not at their top, so that rule job_config's script (which
+    writes a text) starts without them. Not adopted: writing the missing configuration files
+    while the Snakefile is read, with no job at all. Those files would have no Snakemake
+    metadata, so a dry run after a configuration change would plan nothing (Snakemake's
+    parameter trigger needs the metadata) while the run reruns the jobs.
+  measured:
+    - measure: "the 33 job configurations of the default run, from scratch, snakemake --cores 2"
+      result: "6.1 s wall, 4.8 s of job time"
+      against: "12.9 s wall, 19.0 s of job time"
+      how: "worktrees of 05b5893 and of the change, no results/ or .snakemake/, runs interleaved, medians of 3"
+      when: 2026-12-25
+  why: >-
+    Every data job waits for its configuration file, so these jobs open every run of the
+    workflow and of the test suite's small workflows.
+
+- key: grid_study_jobs
+  title: "The grid study's figures that share a foundation in one job"
+  section: "3.3"
+  adopted: true
+  tried: >-
+    One grid-study job per run of consecutive figures whose study scenes stand on the same
+    foundation (`model.foundation.job_layout.grid_study_jobs`: Figures 8 and 9, a₀ = 1/4),
+    whose second figure reads the first's mode responses from the process's cache, instead
+    of one job per figure.
+  measured:
+    - measure: "the three figures' studies on 2 cores (two jobs: Figures 8-9, Figure 10)"
+      result: "119.2 s, 118.4 s"
+      against: "136.5 s, 143.8 s with one job per figure; the tables equal to the bit but for solve_s"
+      how: "benchmarks/foundation_grid_study.py --figures per job, two processes at a time (xargs -P 2), the layouts in turn, two runs each"
+      when: 2026-12-25
+  why: >-
+    About a sixth less wall time for the same table; Figure 9's solve_s are then times with
+    the responses already computed, as the table's docstring says.

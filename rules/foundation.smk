@@ -4,6 +4,9 @@
 # OPENBLAS_NUM_THREADS = threads: the dense LU of the reduced system must not oversubscribe
 # the cores when two jobs run at once.
 
+from model.foundation.job_layout import grid_study_jobs
+from model.foundation.job_layout import job_name as grid_study_job_name
+
 FOUNDATION_FIGURES = ["figure8", "figure9", "figure10"]
 FOUNDATION_CODE = SECTION_CODE["foundation"]
 SECTION_3_3 = "Section 3.3: the shell-membrane on an elastic foundation (Figures 8-10)"
@@ -70,33 +73,36 @@ rule foundation_data_a0:
         "--config {input.cfg:q} --out {output.csv9:q} --out {output.csv10:q} 2> {log:q}"
 
 
-# The grid study: one job per figure (the studies of the figures are independent, so they run
-# side by side; the longest first), joined in the configuration's order
-GRID_STUDY_FIGURES = list(config["foundation"]["grid_study"])
-_SOLVES = {f: sum(len(g) for g in config["foundation"]["grid_study"][f].values())
-           for f in GRID_STUDY_FIGURES}  # fmt: skip
-# PRIORITY["grid_study"] for the figure with the most solves, one less for each next (at most
+# The grid study: one job per run of figures whose study scenes share the foundation (their mode
+# responses computed once: model.foundation.job_layout), the jobs side by side, the longest
+# first, their tables joined in the configuration's order
+GRID_STUDY_JOBS = {grid_study_job_name(f): f for f in grid_study_jobs(config["foundation"])}
+_SOLVES = {job: sum(len(g) for f in figures for g in config["foundation"]["grid_study"][f].values())
+           for job, figures in GRID_STUDY_JOBS.items()}  # fmt: skip
+# PRIORITY["grid_study"] for the job with the most solves, one less for each next (at most
 # three figures, config/schema.yaml: still above the variants): the longest first
-GRID_STUDY_PRIORITY = {f: PRIORITY["grid_study"] - i for i, f in enumerate(
-    sorted(GRID_STUDY_FIGURES, key=lambda f: -_SOLVES[f]))}  # fmt: skip
-for _figure in GRID_STUDY_FIGURES:
-    JOB_CONFIGS[f"grid_study/{_figure}"] = {"foundation": {**config["foundation"], "grid_study": {
-        _figure: config["foundation"]["grid_study"][_figure]}}}  # fmt: skip
+GRID_STUDY_PRIORITY = {job: PRIORITY["grid_study"] - i for i, job in enumerate(
+    sorted(GRID_STUDY_JOBS, key=lambda job: -_SOLVES[job]))}  # fmt: skip
+for _job, _figures in GRID_STUDY_JOBS.items():
+    JOB_CONFIGS[f"grid_study/{_job}"] = {"foundation": {**config["foundation"], "grid_study": {
+        f: config["foundation"]["grid_study"][f] for f in _figures}}}  # fmt: skip
 
 
-rule foundation_grid_study_figure:
+rule foundation_grid_study_part:
     input:
         code=FOUNDATION_CODE + ["benchmarks/foundation_grid_study.py"],
-        cfg="results/config/grid_study/{figure}.json",
+        cfg="results/config/grid_study/{part}.json",
+    params:
+        figures=lambda w: ",".join(GRID_STUDY_JOBS[w.part]),
     output:
-        temp("results/grid_study/{figure}.csv"),
+        temp("results/grid_study/{part}.csv"),
     wildcard_constraints:
-        figure="|".join(GRID_STUDY_FIGURES),
+        part="|".join(GRID_STUDY_JOBS),
     log:
-        "logs/grid_study/{figure}.log",
+        "logs/grid_study/{part}.log",
     benchmark:
-        "logs/benchmarks/foundation_grid_study_figure/{figure}.tsv"
-    priority: lambda w: GRID_STUDY_PRIORITY[w.figure]
+        "logs/benchmarks/foundation_grid_study_part/{part}.tsv"
+    priority: lambda w: GRID_STUDY_PRIORITY[w.part]
     conda:
         "../envs/paper.yaml"
     threads: 1
@@ -104,12 +110,12 @@ rule foundation_grid_study_figure:
         mem_mb=3000,  # measured max RSS of the whole study on one job: 2.2 GB (x to n_x = 32)
     shell:
         "OPENBLAS_NUM_THREADS={threads} python benchmarks/foundation_grid_study.py "
-        "--config {input.cfg:q} --figure {wildcards.figure:q} --out {output:q} 2> {log:q}"
+        "--config {input.cfg:q} --figures {params.figures:q} --out {output:q} 2> {log:q}"
 
 
 rule foundation_grid_study:
     input:
-        parts=[f"results/grid_study/{f}.csv" for f in GRID_STUDY_FIGURES],
+        parts=[f"results/grid_study/{job}.csv" for job in GRID_STUDY_JOBS],
         code=[*CLI_CODE, "benchmarks/foundation_grid_study.py"],
     output:
         report("results/foundation_grid_study.csv", caption="report/grid_study.rst",

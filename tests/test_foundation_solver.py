@@ -8,6 +8,7 @@ manufactured solution by tests/test_manufactured.py (case "foundation", observed
 
 import copy
 import dataclasses
+import itertools
 import math
 
 import numpy as np
@@ -19,7 +20,7 @@ import model.foundation.contact as contact
 from model.core.errors import ParameterError
 from model.core.products import compute
 from model.core.theta_grid import SpectralThetaGrid, UniformThetaGrid
-from model.foundation import responses
+from model.foundation import job_layout, responses
 from model.foundation.assembly import (
     foundation_module,
     foundation_system,
@@ -30,7 +31,7 @@ from model.foundation.contact_grid import ContactGrid
 from model.foundation.grid import foundation_grid, grid_shape
 from model.foundation.mode_responses import TruncatedModeSolver
 from model.foundation.modes import ModeSolver
-from model.foundation.products import base_scene
+from model.foundation.products import base_scene, numerics, study_scene
 from model.foundation.reduction import load_sources
 from model.foundation.reference import layered_lu, theta_matrix, untruncated_mode_solve
 from model.foundation.scene import Scene
@@ -213,6 +214,37 @@ def test_the_foundation_reads_only_its_own_fields():
     cold = responses.mode_responses(other, shape, (1.0, 1.0), None, sources)
     assert np.array_equal(cold.contact, first.contact)
     assert np.array_equal(cold.surface, first.surface)
+
+
+def _shares_responses(cfg, first, second) -> bool:
+    """Whether the study scenes of two figures get the same mode responses: the same
+    foundation (`responses.FOUNDATION_FIELDS`) on the same numerics."""
+    scenes = [study_scene(cfg, f)[1] for f in (first, second)]
+    keys = [tuple(getattr(s, k) for k in responses.FOUNDATION_FIELDS) for s in scenes]
+    return keys[0] == keys[1] and numerics(cfg, first) == numerics(cfg, second)
+
+
+@pytest.mark.parametrize("change", ["paper", "figure9_a0", "figure8_numerics", "scene_a0"])
+def test_grid_study_jobs_join_exactly_the_figures_sharing_responses(config, change):
+    """`job_layout.grid_study_jobs` (read by the rules without the solver) joins consecutive
+    figures exactly where the solver's own cache key says their study scenes share the mode
+    responses, on the paper's configuration (Figures 8 and 9: a₀ = 1/4) and on changed ones,
+    and its jobs cover every figure once, in order."""
+    cfg = copy.deepcopy(config)
+    f = cfg["foundation"]
+    if change == "figure9_a0":
+        f["figure9"]["a0"] = [0.3, *f["figure9"]["a0"][1:]]
+    elif change == "figure8_numerics":
+        f["figure8"]["numerics"] = {"n_r": 41}
+    elif change == "scene_a0":
+        f["scene"]["a0"] = 0.3
+    jobs = job_layout.grid_study_jobs(f)
+    assert [fig for job in jobs for fig in job] == list(f["grid_study"])
+    for job in jobs:
+        assert all(_shares_responses(cfg, a, b) for a, b in itertools.pairwise(job))
+    for left, right in itertools.pairwise(jobs):
+        assert not _shares_responses(cfg, left[-1], right[0])
+    assert (jobs[0] == ["figure8", "figure9"]) == (change == "paper")
 
 
 def test_orderings_kept_from_another_scene_give_the_same_solves():

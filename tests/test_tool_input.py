@@ -77,6 +77,9 @@ CASES = {  # id: (command, argv with {name} for inputs, the words the message mu
     "grid study out": (foundation_grid_study.main, ["--out", "{plain}/g.csv"], "--out = "),
     "grid study grids": (foundation_grid_study.main, ["--out", "{dir}/g.csv", "--grids=x"],
                          "--grids 'x'"),  # fmt: skip
+    "grid study figures": (foundation_grid_study.main, ["--out", "{dir}/g.csv", "--figures",
+                                                        "figure8,figure11"],
+                           "--figures 'figure8,figure11'"),  # fmt: skip
     "job baseline": (job_commits.main, ["figure3", "--baseline", "nocommit", "--config",
                                         "{plain}"], "--baseline = 'nocommit'"),  # fmt: skip
     "job config": (job_commits.main, ["figure3", "--baseline", "HEAD", "--config",

@@ -46,7 +46,7 @@ def test_whole_dag_builds():
     the foundation rules' "{figure}" directory once broke it, and --lint does not see that)."""
     planned = planned_rules(ROOT, "--forceall")
     assert {"foundation_data", "foundation_data_a0", "foundation_grid_study",
-            "foundation_grid_study_figure", "job_config", "membrane_data",
+            "foundation_grid_study_part", "job_config", "membrane_data",
             "membrane_curvature_data", "experiment_data", "figures_2_1", "figures_2_3",
             "figures_2_3_variants", "figures_3_3", "figures_forensics", "notebook",
             "forensics_data", "chart_chunk", "chart_merge",

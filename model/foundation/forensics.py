@@ -19,7 +19,7 @@ Readings (`READINGS`), each giving the grid sums (Σ ·)^{1/2} of the figures:
   (``foundation.grid_study``; `study_grids`) other than the figure grid, named by its sequence
   and the value of the parameter it refines (``study_theta_120``: n_θ = 120), on the two ends
   of the sweep (`study_ends`: the sign of a trend, at a fraction of the cost). These are the
-  grid study's own scenes for Figures 9 and 10 (`model.foundation.products.STUDY_SCENE`), so
+  grid study's own scenes for Figures 9 and 10 (`model.foundation.job_layout.STUDY_SCENE`), so
   their solves are read from its table (``forensics.foundation.grid_study_table``: the grid
   study job's, checked against ``foundation.grid_study``; `grid_study_solves`) where it is
   given, else solved here: the same numbers either way.

@@ -35,6 +35,7 @@ from model.core.files import writable, write_npz
 from model.core.progress import Progress
 from model.foundation.balance import imbalance, resultants
 from model.foundation.contact import Solution, solve_scene
+from model.foundation.job_layout import SCANNED, STUDY_SCENE
 from model.foundation.scene import Numerics, Scene
 
 log = logging.getLogger(__name__)
@@ -59,7 +60,7 @@ def scenes(cfg: dict, figure: str) -> list[tuple[float, Scene]]:
     """(scanned value, Scene) of Figure 8 (Ē), 9 or 10 (a₀); every scene validated before
     any solve."""
     base = base_scene(cfg)
-    key = "E_bar" if figure == "figure8" else "a0"
+    key = SCANNED[figure]
     return [(float(v), replace(base, **{key: float(v)})) for v in cfg["foundation"][figure][key]]
 
 
@@ -173,7 +174,7 @@ def figure_table(cfg: dict, figure: str) -> pd.DataFrame:
     solved = []
     progress = Progress(figure, len(todo), log)
     for v, sc in todo:
-        scanned = f"{'E_bar' if figure == 'figure8' else 'a0'} = {v:g}"
+        scanned = f"{SCANNED[figure]} = {v:g}"
         solved.append((v, check(solve_scene(sc, num), num, f"{figure}, {scanned}")))
         progress.done(f"{scanned}, grid {'x'.join(map(str, solved[-1][1].shape))}")
     first, cols, added = COLUMNS[figure]
@@ -209,15 +210,9 @@ def study_grid(entry) -> dict:
     return dict(entry)
 
 
-# the grid study's scene of each figure, by its place in the figure's scan: Figure 8's stiffest
-# foundation (its last Ē); the two ends of the a₀ sweep that Figures 9 and 10 share, the thickest
-# foundation for Figure 9 and the thinnest for Figure 10, whose solves the forensic study's
-# trends with thickness read (`model.foundation.forensics`)
-STUDY_SCENE = {"figure8": -1, "figure9": 0, "figure10": -1}
-
-
 def study_scene(cfg: dict, figure: str) -> tuple[float, Scene]:
-    """(scanned value, Scene) of the grid study's scene of ``figure`` (`STUDY_SCENE`)."""
+    """(scanned value, Scene) of the grid study's scene of ``figure``
+    (`model.foundation.job_layout.STUDY_SCENE`)."""
     return scenes(cfg, figure)[STUDY_SCENE[figure]]
 
 
@@ -228,11 +223,13 @@ def grid_study(cfg: dict) -> pd.DataFrame:
     grid, ``h`` the refined parameter (the x-spacing for "x", the smallest x-spacing, next to
     x = ±ℓ, for "x_edge", the r-spacing for "r", the clustered θ-grid's width for "width",
     else the mean θ-spacing on ω), the x-grading ``stretch_x``, and the wall time of each
-    solve (``solve_s``; from cold caches unless the scene and grid were solved before in this
-    process). Every solve is checked as a stress-suite result is (`check`): the friction
-    condition must hold (InadmissibleScene otherwise), and ``balance_resolved`` says whether the
-    force balance closes to ``balance_rtol`` (a coarse grid of a sequence may not: measured,
-    Figure 8's Ē = 100 on θ-grid 30, w = 4e-5, by 1.4 %)."""
+    solve (``solve_s``; from cold caches unless the scene and grid, or the foundation and grid,
+    were solved before in this process: the mode responses of a foundation are computed once,
+    `model.foundation.job_layout`). Every solve is checked as a stress-suite result is
+    (`check`): the friction condition must hold (InadmissibleScene otherwise), and
+    ``balance_resolved`` says whether the force balance closes to ``balance_rtol`` (a coarse
+    grid of a sequence may not: measured, Figure 8's Ē = 100 on θ-grid 30, w = 4e-5, by
+    1.4 %)."""
     rows = []
     for figure, sequences in cfg["foundation"]["grid_study"].items():
         value, scene = study_scene(cfg, figure)

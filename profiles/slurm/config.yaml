@@ -39,7 +39,7 @@ set-resources:
   foundation_data: {runtime: 5, mem_mb: 1000}  # measured: 1 jobs, longest 14.7 s, max_rss 381 MB
   foundation_data_a0: {runtime: 5, mem_mb: 1200}  # measured: 1 jobs, longest 29.8 s, max_rss 452 MB
   foundation_grid_study: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 1.0 s, max_rss 97 MB
-  foundation_grid_study_figure: {runtime: 5, mem_mb: 2700}  # measured: 3 jobs, longest 69.4 s, max_rss 1076 MB
+  foundation_grid_study_part: {runtime: 5, mem_mb: 2700}  # measured: 3 jobs, longest 69.4 s, max_rss 1076 MB
   job_config: {runtime: 5, mem_mb: 500}  # measured: 33 jobs, longest 0.6 s, max_rss 77 MB
   membrane_curvature_data: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 8.4 s, max_rss 190 MB
   membrane_curvature_data_law8: {runtime: 5, mem_mb: 500}  # measured: 1 jobs, longest 8.4 s, max_rss 150 MB
