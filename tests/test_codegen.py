@@ -10,6 +10,7 @@
 - Taylor test of the assembled F(U), J(U): the log–log slope of ‖F(U + hV) − F(U) − hJV‖ is 2.
 """
 
+import functools
 import importlib
 import os
 import pickle
@@ -94,15 +95,22 @@ def test_deterministic_in_process_and_across_hash_seeds():
     assert other == first
 
 
+@functools.cache
+def built(name: str):
+    """The equation set of the target ``name``, built from the derivations once per test
+    process: both staleness checks below read the same fresh build."""
+    return generate.TARGETS[name][1]()
+
+
 @pytest.mark.slow  # rebuilds the derivations: 2-9 s
 def test_generated_headers_current():
     """Cheap staleness check (about 3 s cold: building the equation sets): each file's
     INPUT_SHA256 and CODEGEN_SHA256 against freshly built equation sets."""
     start = time.perf_counter()
     stale = []
-    for name, (_, build) in generate.TARGETS.items():
+    for name in generate.TARGETS:
         path = generate.OUT_DIR / f"{name}.py"
-        now = (codegen.input_sha256(build()), codegen.codegen_sha256())
+        now = (codegen.input_sha256(built(name)), codegen.codegen_sha256())
         if generate.header_hashes(path) != now:
             stale.append(name)
     elapsed = time.perf_counter() - start
@@ -117,7 +125,7 @@ def test_generated_files_byte_identical():
     stale = [
         name
         for name in generate.TARGETS
-        if (generate.OUT_DIR / f"{name}.py").read_text() != generate.module_text(name)
+        if (generate.OUT_DIR / f"{name}.py").read_text() != generate.module_text(name, built(name))
     ]
     assert not stale, f"stale generated modules {stale}: run python -m derivations.generate"
 
