@@ -119,9 +119,8 @@ def test_a_stale_job_configuration_is_rewritten_without_snakemake_s_metadata(tmp
     assert scan in text
     config.write_text(text.replace(scan, "E_bar: [10.0, 20.0]"))
     before = job.read_text()
-    planned_rules(repo, "results/figure8.csv")  # a dry run: nothing written
-    assert job.read_text() == before
-    said = snakemake(repo, "-n", "results/figure8.csv")  # but it names what a run will rerun
+    said = snakemake(repo, "-n", "results/figure8.csv")  # a dry run: nothing written, but it
+    assert job.read_text() == before  # names what a run will rerun
     assert "results/config/figure8.json holds another configuration" in said
     snakemake(repo, "results/config/figure8.json")  # a run (of anything) rewrites it
     assert json.loads(job.read_text())["foundation"]["figure8"]["E_bar"] == [10.0, 20.0]
