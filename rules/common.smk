@@ -14,9 +14,12 @@ from rules.code import INPUT_CHECKS, SECTION_CODE, Drawing, figure_code, package
 # Job priorities (Snakemake starts the ready job of highest priority first): the paper's Figures
 # 3-10 and their data first (priority 0, the default), then the grid study whose errors
 # Figures 8-10 draw (its longest job first: foundation.smk), then the variants, then the
-# rest (forensic, stress, chart, notebooks). In a fresh reproduction on 2 cores, Figures 8-10
-# waited for the grid study behind the forensic and stress jobs when these came first.
-PRIORITY = {"paper": 0, "grid_study": -1, "variants": -5, "after": -10}
+# rest (forensic, stress, chart, notebooks), of which first the foundation's forensic study,
+# which waits for the grid study and which a notebook waits for. In a fresh reproduction on 2
+# cores, Figures 8-10 waited for the grid study behind the forensic and stress jobs when these
+# came first; and with the foundation's forensic study among the rest, it started last and
+# the run ended with it and that notebook on one core.
+PRIORITY = {"paper": 0, "grid_study": -1, "variants": -5, "chain": -9, "after": -10}
 
 
 def product_job(job, products, values=None):

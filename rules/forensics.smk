@@ -50,7 +50,7 @@ rule forensics_data:
         "logs/forensics/{section}.log",
     benchmark:
         "logs/benchmarks/forensics_data/forensics/{section}.tsv"
-    priority: PRIORITY["after"]
+    priority: lambda w: PRIORITY["chain" if w.section == "foundation" else "after"]
     conda:
         "../envs/paper.yaml"
     threads: 1
