@@ -277,7 +277,9 @@ for label, sc in (("paper scene, nu_F = 1", scene), ("nu_F = 1e4, tau_max = tau0
 # in x and in r, in the x-edge layer alone (x_edge: layers added toward x = ±ℓ at a fixed
 # grading ratio), and for Figures 9 and 10 in the width alone. It gives the
 # relative change to the next finer grid, the observed order of every three consecutive
-# grids, the Richardson limit and each grid's error against it, and the time per solve. Each
+# grids, the Richardson limit and each grid's error against it, and the time per solve
+# (Figures 8 and 9's study scenes stand on the same foundation and are one job:
+# Figure 9's solves reuse the foundation's responses computed for Figure 8's). Each
 # solve is checked as a stress-suite result is: the friction condition strictly, the force
 # balance in `balance_resolved` (a coarse grid of a sequence may not close it to
 # `balance_rtol`; the rows that do not are listed below the tables). From the figure grid to
